@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Checks for the Debian packages the project needs; installs them when run as
+# root (--install always tries, --check-or-install only when something is missing).
+set -euo pipefail
+PACKAGES=(g++ make libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-program-options-dev
+          catch2 libnlopt-cxx-dev gnuplot-nox numdiff)
+missing() {
+    local m=()
+    [ -f /usr/include/eigen3/Eigen/Core ] || m+=(libeigen3-dev)
+    [ -f /usr/include/CGAL/Delaunay_triangulation_2.h ] || m+=(libcgal-dev)
+    compgen -G "/usr/include/*gmp.h" >/dev/null || compgen -G "/usr/include/*/gmp.h" >/dev/null || m+=(libgmp-dev)
+    [ -f /usr/include/mpfr.h ] || m+=(libmpfr-dev)
+    [ -f /usr/include/boost/program_options.hpp ] || m+=(libboost-program-options-dev)
+    [ -f /usr/include/catch2/catch.hpp ] || m+=(catch2)
+    [ -f /usr/include/nlopt.hpp ] || m+=(libnlopt-cxx-dev)
+    command -v gnuplot >/dev/null || m+=(gnuplot-nox)
+    command -v numdiff >/dev/null || m+=(numdiff)
+    command -v g++ >/dev/null || m+=(g++)
+    echo "${m[@]:-}"
+}
+mode=${1:---check-or-install}
+need=$(missing)
+if [ "$mode" = --check-or-install ] && [ -z "$need" ]; then exit 0; fi
+if [ "$(id -u)" = 0 ]; then
+    echo "deps: installing ${PACKAGES[*]}" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}" >&2
+    need=$(missing)
+    [ -z "$need" ] || { echo "deps: still missing after install: $need" >&2; exit 1; }
+else
+    echo "deps: missing: ${need:-none}. Run as root:" >&2
+    echo "  apt-get install ${PACKAGES[*]}" >&2
+    [ -z "$need" ] || exit 1
+fi
