@@ -112,5 +112,6 @@ golden-update: tools
 clean:
 	rm -rf build bin
 
+-include $(wildcard mk/*.mk)
 -include $(wildcard pipelines/*.mk)
 -include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(TOOL_SRC:tools/%.cpp=$(B)/tools/%.d)
