@@ -170,6 +170,26 @@ void Tool::epilog(const std::string& text) { m_impl->epilog = text; }
 
 bool Tool::progress() const { return !m_quiet && isatty(STDERR_FILENO); }
 
+void Tool::message(const std::string& text) const
+{
+    if (m_quiet) return;
+    std::cout.flush();
+    std::cerr << m_name << ": " << text << "\n";
+}
+
+void Tool::progress_line(const std::string& text)
+{
+    if (!progress()) return;
+    std::cerr << "\r" << m_name << ": " << text << "\033[K" << std::flush;
+    m_progress_open = true;
+}
+
+void Tool::progress_done()
+{
+    if (m_progress_open) std::cerr << "\n" << std::flush;
+    m_progress_open = false;
+}
+
 std::string Tool::help_text() const
 {
     std::ostringstream out;
@@ -283,6 +303,7 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body)
             throw UsageError("no input file given and standard input is a terminal");
 
         body();
+        progress_done();
 
         std::cout.flush();
         if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
@@ -291,13 +312,21 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body)
         }
         return 0;
     } catch (const po::error& e) {
+        progress_done();
         return usage_failure(e.what());
     } catch (const UsageError& e) {
         return usage_failure(e.what());
+    } catch (const Interrupted& e) {
+        progress_done();
+        std::cout.flush();
+        std::cerr << m_name << ": " << e.what() << "\n";
+        return 128 + e.signal;
     } catch (const InputError& e) {
+        progress_done();
         std::cout.flush();
         std::cerr << m_name << ": " << e.located() << "\n";
     } catch (const Failure& e) {
+        progress_done();
         std::cout.flush();
         std::cerr << m_name << ": " << e.what() << "\n";
     } catch (const std::bad_alloc&) {

@@ -67,6 +67,12 @@ public:
     /// True when progress should be shown: standard error is a terminal and not --quiet.
     bool progress() const;
     const std::string& name() const { return m_name; }
+    /// A one-line note on standard error ("TOOL: text"), unless --quiet.
+    void message(const std::string& text) const;
+    /// Rewrite the progress line on standard error (only when progress() is true);
+    /// progress_done() ends it with a newline.
+    void progress_line(const std::string& text);
+    void progress_done();
 
     /// Parse, run body, map exceptions to messages; returns the exit status.
     int run(int argc, char** argv, const std::function<void()>& body);
@@ -79,6 +85,7 @@ private:
     std::unique_ptr<Impl> m_impl;
     std::string m_name, m_args, m_description;
     bool m_quiet = false;
+    bool m_progress_open = false;
     void add(const std::string& names, const std::string& value_name, const std::string& help,
              const std::string& default_text, std::function<void(const std::string&)> set);
 };

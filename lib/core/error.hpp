@@ -27,6 +27,13 @@ struct Failure : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// The run was stopped by a signal (SIGINT, SIGTERM) after saving what it could;
+/// the command-line layer prints the message and exits with 128 + signal.
+struct Interrupted : std::runtime_error {
+    Interrupted(int signal, const std::string& what) : std::runtime_error(what), signal(signal) {}
+    int signal;
+};
+
 /// Display name of an input path ("-" is shown as "<stdin>").
 inline std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 

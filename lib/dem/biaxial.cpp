@@ -1,0 +1,348 @@
+#include "dem/biaxial.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "dem/prepare.hpp"
+#include "io/input.hpp"
+#include "io/numbers.hpp"
+#include "io/output.hpp"
+#include "io/table.hpp"
+
+namespace gran::dem {
+
+const std::vector<std::string> curve_columns = {"step", "time",  "eps1",  "eps2",    "epsv", "sigma1",
+                                                "sigma2", "tau", "coord", "sliding", "ke"};
+
+double strain_rate_from_inertial(double inertial, double sigma3, double mean_diameter)
+{
+    return inertial * std::sqrt(sigma3) / mean_diameter;
+}
+
+namespace {
+
+double mean_diameter(const System& s)
+{
+    double d = 0;
+    for (double r : s.a) d += 2 * r;
+    return s.size() ? d / static_cast<double>(s.size()) : 1.0;
+}
+
+double min_radius(const System& s)
+{
+    double r = INFINITY;
+    for (double v : s.a) r = std::min(r, v);
+    return r;
+}
+
+double total_mass(const System& s)
+{
+    double m = 0;
+    for (double v : s.inv_m) m += 1.0 / v;
+    return m;
+}
+
+/// First multiple k * step of 'every' strictly above eps (consistent with the >= test below).
+std::int64_t next_multiple(double eps, double every)
+{
+    auto k = static_cast<std::int64_t>(std::floor(eps / every));
+    while (static_cast<double>(k) * every <= eps) ++k;
+    while (k > 0 && static_cast<double>(k - 1) * every > eps) --k;
+    return k;
+}
+
+struct IndexRow {
+    std::string file;
+    double eps1;
+    std::int64_t step;
+    std::string rest; // target and role for snapshots; empty for checkpoints
+};
+
+/// Rows of an existing index.txt (file eps1 step ...); missing file = no rows.
+std::vector<IndexRow> read_index(const std::string& path)
+{
+    std::vector<IndexRow> rows;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream w(line);
+        IndexRow r;
+        std::string e, st;
+        if (!(w >> r.file >> e >> st)) continue;
+        double eps;
+        std::int64_t step;
+        if (!io::parse_double(e, eps) || !io::parse_int(st, step)) continue;
+        r.eps1 = eps;
+        r.step = step;
+        std::string t;
+        while (w >> t) r.rest += (r.rest.empty() ? "" : " ") + t;
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+void write_index(const std::string& path, std::vector<IndexRow> rows, const std::string& header)
+{
+    std::stable_sort(rows.begin(), rows.end(), [](const IndexRow& u, const IndexRow& v) { return u.step < v.step; });
+    io::write_atomically(path, [&](std::ostream& os) {
+        os << header << "\n";
+        for (const auto& r : rows) {
+            os << r.file << " " << io::to_text(r.eps1) << " " << r.step;
+            if (!r.rest.empty()) os << " " << r.rest;
+            os << "\n";
+        }
+    });
+}
+
+std::string join(const std::string& dir, const std::string& file)
+{
+    if (dir.empty()) return file;
+    return dir.back() == '/' ? dir + file : dir + "/" + file;
+}
+
+void make_dir(const std::string& dir)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Failure(dir + ": cannot create directory: " + ec.message());
+}
+
+} // namespace
+
+void BiaxialRun::start(const io::Configuration& c, const BiaxialPhysics& ph)
+{
+    Params p;
+    p.mu = ph.mu.value_or(1.0);
+    p.zeta = ph.zeta.value_or(p.zeta);
+    p.k_n = ph.k_n.value_or(1000.0) * ph.sigma3.value_or(1.0);
+    p.kt_ratio = ph.kt_ratio.value_or(1.0);
+    p.integrator = ph.integrator.value_or(Integrator::gear);
+    if (ph.skin) p.skin = *ph.skin;
+    st = BiaxialState{};
+    st.inertial = ph.inertial.value_or(5e-5);
+    st.sigma3 = ph.sigma3.value_or(1.0);
+    if (c.size() == 0) throw InputError("", 0, "the configuration holds no grains");
+    double rmin = INFINITY, dsum = 0;
+    for (double r : c.radius) {
+        rmin = std::min(rmin, r);
+        dsum += 2 * r;
+    }
+    st.strain_rate = strain_rate_from_inertial(st.inertial, st.sigma3, dsum / static_cast<double>(c.size()));
+    if (ph.strain_per_step) p.dt = *ph.strain_per_step / st.strain_rate;
+    else p.dt = time_step_from_factor(ph.dt_factor.value_or(default_dt_factor), rmin, p.k_n);
+    sys = System{};
+    sys.p = p;
+    sys.load(c);
+    CellAxis& y = sys.cy;
+    y.mode = CellAxis::Mode::strain_rate;
+    y.L_ref = sys.reference.ly();
+    y.e0 = 1.0 - y.L / y.L_ref;
+    y.step0 = sys.step;
+    y.de = st.strain_rate * p.dt;
+    y.L1 = -y.L_ref * y.de / p.dt;
+    CellAxis& x = sys.cx;
+    x.mode = CellAxis::Mode::stress_mass;
+    x.target = st.sigma3;
+    x.mass = ph.cell_mass.value_or(total_mass(sys) / std::sqrt(static_cast<double>(sys.size())));
+    x.L1 = 0;
+    if (!(x.mass > 0)) throw UsageError("--cell-mass must be positive");
+    sys.initial_forces();
+    m_resumed = false;
+    m_curve.clear();
+}
+
+void BiaxialRun::resume(const std::string& path, const BiaxialPhysics& ph)
+{
+    std::string data = io::read_all(path);
+    decode_checkpoint(data, path, sys, st);
+    m_resumed = true;
+    m_curve.clear();
+    auto conflict = [&](const char* option, bool differs) {
+        if (differs)
+            throw UsageError(std::string("--") + option + " differs from the checkpoint " + display_name(path) +
+                             " (physics options come from the checkpoint)");
+    };
+    const Params& p = sys.p;
+    conflict("mu", ph.mu && *ph.mu != p.mu);
+    conflict("damping", ph.zeta && *ph.zeta != p.zeta);
+    conflict("kn-level", ph.k_n && *ph.k_n * st.sigma3 != p.k_n);
+    conflict("kt-ratio", ph.kt_ratio && *ph.kt_ratio != p.kt_ratio);
+    conflict("integrator", ph.integrator && *ph.integrator != p.integrator);
+    conflict("inertial", ph.inertial && *ph.inertial != st.inertial);
+    conflict("sigma3", ph.sigma3 && *ph.sigma3 != st.sigma3);
+    conflict("cell-mass", ph.cell_mass && *ph.cell_mass != sys.cx.mass);
+    conflict("skin", ph.skin && *ph.skin != p.skin);
+    conflict("dt-factor", ph.dt_factor && time_step_from_factor(*ph.dt_factor, min_radius(sys), p.k_n) != p.dt);
+    conflict("strain-per-step", ph.strain_per_step && *ph.strain_per_step / st.strain_rate != p.dt);
+    (void)mean_diameter;
+}
+
+std::vector<double> BiaxialRun::row() const
+{
+    const Observables& o = sys.obs;
+    const double e1 = eps1(), e2 = eps2();
+    const double n = static_cast<double>(sys.size());
+    return {static_cast<double>(sys.step), sys.time, e1, e2, e1 + e2, o.syy, o.sxx,
+            (o.syy - st.sigma3) / st.sigma3, 2.0 * static_cast<double>(o.contacts) / n,
+            o.contacts ? static_cast<double>(o.sliding) / static_cast<double>(o.contacts) : 0.0, o.ke};
+}
+
+void BiaxialRun::write_checkpoint(const std::string& path) const
+{
+    const std::string bytes = encode_checkpoint(sys, st);
+    io::write_atomically(path, [&](std::ostream& os) { os.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }, true);
+}
+
+void BiaxialRun::write_curve(const std::string& path) const
+{
+    io::Output out(path);
+    io::TableWriter t(out.stream(), curve_columns);
+    const Params& p = sys.p;
+    t.meta("n", std::vector<double>{static_cast<double>(sys.size())});
+    t.meta("integrator", integrator_name(p.integrator));
+    t.meta("dt", std::vector<double>{p.dt});
+    t.meta("strain_per_step", std::vector<double>{sys.cy.de});
+    t.meta("inertial", std::vector<double>{st.inertial});
+    t.meta("mu", std::vector<double>{p.mu});
+    t.meta("kn", std::vector<double>{p.k_n});
+    t.meta("kt_ratio", std::vector<double>{p.kt_ratio});
+    t.meta("damping", std::vector<double>{p.zeta});
+    t.meta("sigma3", std::vector<double>{st.sigma3});
+    t.meta("cell_mass", std::vector<double>{sys.cx.mass});
+    t.meta("cell", std::vector<double>{sys.reference.lx(), sys.reference.ly()});
+    for (std::size_t k = 0; k + 11 <= m_curve.size(); k += 11) t.row(m_curve.data() + k);
+    t.finish();
+    out.commit();
+}
+
+void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const std::string&)>& progress,
+                     const volatile std::sig_atomic_t* stop)
+{
+    if (!(out.curve_every > 0)) throw UsageError("--curve-every must be positive");
+    if (!m_resumed && st.rows.empty()) {
+        auto r = row();
+        st.rows.insert(st.rows.end(), r.begin(), r.end());
+    }
+    // Snapshot targets: carry the state of those the checkpoint knows.
+    std::vector<SnapTarget> targets;
+    for (std::size_t k = 0; k < out.snap_text.size(); ++k) {
+        SnapTarget t;
+        t.text = out.snap_text[k];
+        t.value = out.snap_values[k];
+        bool known = false;
+        for (const auto& old : st.targets)
+            if (old.text == t.text) {
+                t = old;
+                known = true;
+            }
+        if (!known && m_resumed && eps1() >= t.value)
+            throw UsageError("snapshot target " + t.text + " is below the checkpoint's axial strain " +
+                             io::to_text(eps1()) + "; resume from an earlier checkpoint");
+        targets.push_back(t);
+    }
+    // Targets of the checkpoint not asked for again are kept (their state is part of the run).
+    for (const auto& old : st.targets) {
+        bool asked = false;
+        for (const auto& t : targets) asked = asked || t.text == old.text;
+        if (!asked) targets.push_back(old);
+    }
+    st.targets = targets;
+    std::vector<bool> active(st.targets.size(), false);
+    for (std::size_t k = 0; k < st.targets.size(); ++k)
+        for (const auto& txt : out.snap_text) active[k] = active[k] || st.targets[k].text == txt;
+
+    std::vector<IndexRow> snap_rows;
+    const std::string snap_index = out.snap_dir.empty() ? "" : join(out.snap_dir, "index.txt");
+    if (!out.snap_text.empty()) {
+        make_dir(out.snap_dir);
+        if (m_resumed)
+            for (auto& r : read_index(snap_index))
+                if (r.step <= sys.step) snap_rows.push_back(r);
+    }
+    if (!out.keep_dir.empty()) make_dir(out.keep_dir);
+
+    auto checkpoint_now = [&] {
+        if (out.checkpoint_path.empty()) return;
+        write_checkpoint(out.checkpoint_path);
+        if (!out.keep_dir.empty()) {
+            char name[64];
+            std::snprintf(name, sizeof name, "ckpt-%012lld.ckpt", static_cast<long long>(sys.step));
+            write_checkpoint(join(out.keep_dir, name));
+            const std::string idx = join(out.keep_dir, "index.txt");
+            std::vector<IndexRow> rows;
+            for (auto& r : read_index(idx))
+                if (r.file != name) rows.push_back(r);
+            rows.push_back({name, eps1(), sys.step, ""});
+            write_index(idx, rows, "# file eps1 step");
+        }
+    };
+    auto snapshot = [&](SnapTarget& t, const char* role) {
+        const std::string file = t.text + "_" + role + ".gran";
+        io::write_configuration(join(out.snap_dir, file), sys.configuration(), io::ConfigFormat::binary);
+        snap_rows.push_back({file, eps1(), sys.step, t.text + " " + role});
+        write_index(snap_index, snap_rows, "# file eps1 step target role");
+    };
+
+    std::int64_t next_curve = next_multiple(eps1(), out.curve_every);
+    std::int64_t next_ckpt = out.checkpoint_every > 0 ? next_multiple(eps1(), out.checkpoint_every) : 0;
+    auto t0 = std::chrono::steady_clock::now();
+    auto last = t0;
+    const std::int64_t step_begin = sys.step;
+    while (eps1() < out.until) {
+        sys.advance();
+        const double e = eps1();
+        if (e >= static_cast<double>(next_curve) * out.curve_every) {
+            auto r = row();
+            st.rows.insert(st.rows.end(), r.begin(), r.end());
+            next_curve = next_multiple(e, out.curve_every);
+        }
+        for (std::size_t k = 0; k < st.targets.size(); ++k) {
+            SnapTarget& t = st.targets[k];
+            if (!t.a_done && e >= t.value) {
+                t.a_done = true;
+                t.eps1_a = e;
+                if (active[k]) snapshot(t, "a");
+            } else if (t.a_done && !t.b_done && e >= t.eps1_a + out.window) {
+                t.b_done = true;
+                if (active[k]) snapshot(t, "b");
+            }
+        }
+        if (out.checkpoint_every > 0 && e >= static_cast<double>(next_ckpt) * out.checkpoint_every) {
+            checkpoint_now();
+            next_ckpt = next_multiple(e, out.checkpoint_every);
+        }
+        if (stop && *stop) {
+            const int sig = *stop;
+            checkpoint_now();
+            throw Interrupted(sig, "interrupted at step " + std::to_string(sys.step) + " (eps1 " + io::to_text(e) + ")" +
+                                       (out.checkpoint_path.empty() ? "" : "; checkpoint written to " + out.checkpoint_path));
+        }
+        if (progress && (sys.step & 255) == 0) {
+            auto now = std::chrono::steady_clock::now();
+            if (now - last > std::chrono::milliseconds(500)) {
+                last = now;
+                const double secs = std::chrono::duration<double>(now - t0).count();
+                std::ostringstream line;
+                line.precision(4);
+                line << "step " << sys.step << "  eps1 " << e << "  tau " << (sys.obs.syy - st.sigma3) / st.sigma3
+                     << "  epsv " << e + eps2() << "  " << static_cast<double>(sys.step - step_begin) / secs
+                     << " steps/s";
+                progress(line.str());
+            }
+        }
+    }
+    m_curve = st.rows;
+    if (m_curve.empty() || m_curve[m_curve.size() - 11] != static_cast<double>(sys.step)) {
+        auto r = row();
+        m_curve.insert(m_curve.end(), r.begin(), r.end());
+    }
+    checkpoint_now();
+}
+
+} // namespace gran::dem

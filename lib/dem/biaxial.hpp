@@ -1,0 +1,75 @@
+// Biaxial test protocol: constant axial strain rate on L_y (from the inertial
+// number), lateral stress sigma3 held by a cell mass on L_x; curve rows,
+// snapshot pairs, rolling checkpoints and exact resume.
+#pragma once
+#include <csignal>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dem/checkpoint.hpp"
+#include "dem/system.hpp"
+#include "io/config.hpp"
+
+namespace gran::dem {
+
+/// Physics of a biaxial run; unset fields take the defaults on a fresh start and,
+/// on resume, must agree with the checkpoint when set.
+struct BiaxialPhysics {
+    std::optional<double> mu, zeta, k_n, kt_ratio, dt_factor, strain_per_step, inertial, cell_mass, sigma3, skin;
+    std::optional<Integrator> integrator;
+};
+
+inline constexpr double default_dt_factor = 0.1;
+
+/// What to write while running (none of it changes the physics).
+struct BiaxialOutputs {
+    double until = 0.01;
+    std::string curve_path;
+    double curve_every = 1e-4;
+    std::vector<std::string> snap_text;   ///< targets as typed
+    std::vector<double> snap_values;
+    double window = 0;
+    std::string snap_dir;
+    std::string checkpoint_path;
+    double checkpoint_every = 0;          ///< 0: only at the end and on a stop signal
+    std::string keep_dir;
+};
+
+/// The 11 contract columns of the curve table.
+extern const std::vector<std::string> curve_columns;
+
+class BiaxialRun {
+public:
+    System sys;
+    BiaxialState st;
+
+    /// Fresh start from a configuration (its reference box is the strain origin).
+    void start(const io::Configuration& c, const BiaxialPhysics& physics);
+    /// Continue from a checkpoint file; throws UsageError if a set physics field conflicts.
+    void resume(const std::string& path, const BiaxialPhysics& physics);
+    /// Run to out.until. progress (may be empty) gets a line now and then; stop is polled
+    /// every step: on a signal a checkpoint is written (if asked) and Interrupted thrown.
+    void run(const BiaxialOutputs& out, const std::function<void(const std::string&)>& progress = {},
+             const volatile std::sig_atomic_t* stop = nullptr);
+
+    double eps1() const { return 1.0 - sys.cy.L / sys.reference.ly(); }
+    double eps2() const { return 1.0 - sys.cx.L / sys.reference.lx(); }
+    /// The current curve row (contract columns).
+    std::vector<double> row() const;
+    /// Rows recorded so far plus the final row of the last run().
+    const std::vector<double>& curve() const { return m_curve; }
+    /// Write the curve table (metadata + rows of curve()).
+    void write_curve(const std::string& path) const;
+    void write_checkpoint(const std::string& path) const;
+
+private:
+    bool m_resumed = false;
+    std::vector<double> m_curve;
+};
+
+/// Strain rate from the inertial number: eps1' = I sqrt(sigma3 / rho) / <d>, rho = 1.
+double strain_rate_from_inertial(double inertial, double sigma3, double mean_diameter);
+
+} // namespace gran::dem

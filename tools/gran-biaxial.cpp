@@ -1,0 +1,96 @@
+// gran-biaxial: strain-controlled biaxial test of a prepared sample (DEM), with the
+// macroscopic curve, snapshot pairs and exact checkpoints.
+#include <optional>
+
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "core/signals.hpp"
+#include "dem/biaxial.hpp"
+#include "dem/checkpoint.hpp"
+#include "io/config.hpp"
+#include "io/input.hpp"
+
+int main(int argc, char** argv)
+{
+    gran::cli::Tool tool("gran-biaxial", "[OPTION]... IN --until EPS1 --curve FILE",
+        "Load the configuration IN (from gran-prepare; or a checkpoint) in a biaxial test: L_y shortens\n"
+        "at the constant axial strain rate set by the inertial number, sigma_xx is held at sigma3 by a\n"
+        "cell mass on L_x, friction mu switched on. Writes the curve table with the columns\n"
+        "step time eps1 eps2 epsv sigma1 sigma2 tau coord sliding ke (strains and stresses positive\n"
+        "in compression, tau = (sigma1 - sigma3)/sigma3, coord = 2 contacts / N), snapshot pairs and\n"
+        "checkpoints; --resume continues a checkpoint bit-identically.");
+    std::string input = "-", curve, snap_at, snap_dir = ".", checkpoint, keep, resume, integrator;
+    std::optional<double> mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, skin;
+    double until = -1, curve_every = 1e-4, window = 5e-6, ckpt_every = 0;
+    int threads = 1;
+    tool.option("until", until, "EPS1", "stop at the first step with eps1 >= EPS1 (required)", false);
+    tool.option("curve", curve, "FILE", "write the curve table to FILE (required; - for standard output)");
+    tool.option("curve-every", curve_every, "DEPS", "a curve row each time eps1 crosses a multiple of DEPS");
+    tool.option("snap-at", snap_at, "LIST", "comma list of eps1 targets: a snapshot pair DIR/<e>_a.gran, <e>_b.gran");
+    tool.option("window", window, "W", "the b snapshot at the first step with eps1 >= eps1(a) + W");
+    tool.option("snap-dir", snap_dir, "DIR", "folder of the snapshots and their index.txt");
+    tool.option("checkpoint", checkpoint, "FILE", "rolling full-state checkpoint (atomic; also at the end and on SIGINT/SIGTERM)");
+    tool.option("checkpoint-every", ckpt_every, "EPS", "a checkpoint each time eps1 crosses a multiple of EPS", false);
+    tool.option("keep-checkpoints", keep, "DIR", "also keep every checkpoint in DIR, listed in DIR/index.txt");
+    tool.option("resume", resume, "CKPT", "continue the run saved in CKPT (physics options come from it)");
+    tool.threads_option(threads);
+    tool.option("integrator", integrator, "NAME", "gear (3rd-order predictor-corrector) or verlet [gear]");
+    tool.option("dt-factor", dtf, "C", "time step dt = C sqrt(m_min / k_n) [0.1]");
+    tool.option("strain-per-step", sps, "S", "time step from the axial strain per step instead (the method: 8.5e-9)");
+    tool.option("inertial", inertial, "I", "inertial number I = eps1' <d> sqrt(rho / sigma3) [5e-5]");
+    tool.option("mu", mu, "MU", "friction coefficient [1]");
+    tool.option("damping", zeta, "ZETA", "normal viscous damping, fraction of critical [0.7]");
+    tool.option("kn-level", kn, "KAPPA", "stiffness level k_n / sigma3 [1000]");
+    tool.option("kt-ratio", kt, "R", "k_t / k_n [1]");
+    tool.option("cell-mass", cell_mass, "M", "mass of the lateral cell degree of freedom [total grain mass / sqrt(N)]");
+    tool.option("skin", skin, "S", "Verlet skin of the neighbour list [0.1]");
+    tool.positional("in", input);
+    tool.example("gran-biaxial sample.gran --until 0.01 --curve curve.txt --snap-at 0.002,0.005 --window 5e-6 --snap-dir snaps");
+    tool.example("gran-biaxial sample.gran --until 0.02 --curve curve.txt --checkpoint run.ckpt --checkpoint-every 0.001");
+    tool.example("gran-biaxial --resume run.ckpt --until 0.02 --curve curve.txt");
+    return tool.run(argc, argv, [&] {
+        gran::cli::require(until >= 0, "--until EPS1 is required");
+        gran::cli::require(!curve.empty(), "--curve FILE is required");
+        gran::cli::require_positive("curve-every", curve_every);
+        gran::cli::require_positive("window", window);
+        gran::cli::require_non_negative("checkpoint-every", ckpt_every);
+        gran::cli::require(ckpt_every == 0 || !checkpoint.empty(), "--checkpoint-every needs --checkpoint FILE");
+        gran::cli::require(keep.empty() || !checkpoint.empty(), "--keep-checkpoints needs --checkpoint FILE");
+        gran::cli::require(!(dtf && sps), "give --dt-factor or --strain-per-step, not both");
+        for (auto [name, v] : {std::pair{"dt-factor", dtf}, {"strain-per-step", sps}, {"inertial", inertial},
+                               {"kn-level", kn}, {"kt-ratio", kt}, {"cell-mass", cell_mass}, {"skin", skin}})
+            if (v) gran::cli::require_positive(name, *v);
+        if (mu) gran::cli::require_non_negative("mu", *mu);
+        if (zeta) gran::cli::require_non_negative("damping", *zeta);
+        gran::dem::BiaxialPhysics ph{mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, std::nullopt, skin, std::nullopt};
+        if (!integrator.empty()) ph.integrator = gran::dem::integrator_from_name(integrator);
+        gran::dem::BiaxialOutputs out;
+        out.until = until;
+        out.curve_path = curve;
+        out.curve_every = curve_every;
+        if (!snap_at.empty()) {
+            out.snap_values = gran::cli::parse_number_list("snap-at", snap_at);
+            std::size_t start = 0;
+            while (start <= snap_at.size()) {
+                std::size_t end = snap_at.find(',', start);
+                if (end == std::string::npos) end = snap_at.size();
+                out.snap_text.push_back(snap_at.substr(start, end - start));
+                start = end + 1;
+            }
+        }
+        out.window = window;
+        out.snap_dir = snap_dir;
+        out.checkpoint_path = checkpoint;
+        out.checkpoint_every = ckpt_every;
+        out.keep_dir = keep;
+        gran::dem::set_threads(threads);
+        gran::dem::BiaxialRun run;
+        if (resume.empty() && input != "-" && gran::dem::is_checkpoint(gran::io::read_all(input))) resume = input;
+        if (!resume.empty()) run.resume(resume, ph);
+        else run.start(gran::io::read_configuration(input), ph);
+        gran::install_stop_signals();
+        run.run(out, [&](const std::string& s) { tool.progress_line(s); }, gran::stop_flag());
+        tool.progress_done();
+        run.write_curve(curve);
+    });
+}
