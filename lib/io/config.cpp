@@ -164,7 +164,9 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
     if (c_x < 0 && c_xu < 0 && c_xs < 0) in.fail("missing column 'x' (or xu, xs)");
     if (c_y < 0 && c_yu < 0 && c_ys < 0) in.fail("missing column 'y' (or yu, ys)");
     if (c_r < 0 && c_d < 0) in.fail("missing column 'radius' (or diameter)");
-    c.has_images = c_ix >= 0 && c_iy >= 0;
+    const bool images_given = c_ix >= 0 && c_iy >= 0;
+    // Unwrapped coordinates carry the image information themselves.
+    c.has_images = images_given || (c_x < 0 && c_xu >= 0 && c_y < 0 && c_yu >= 0);
     c.has_velocities = c_vx >= 0 && c_vy >= 0 && c_om >= 0;
     c.resize(static_cast<std::size_t>(n));
     std::vector<double> v(ncol);
@@ -172,8 +174,7 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
     seen.reserve(static_cast<std::size_t>(n) * 2);
     const double lx = c.box.lx(), ly = c.box.ly();
     for (std::int64_t i = 0; i < n; ++i) {
-        line = in.expect("an atom row");
-        if (starts_with(line, "ITEM:"))
+        if (!in.next(line) || starts_with(line, "ITEM:"))
             in.fail("found " + std::to_string(i) + " atom rows, NUMBER OF ATOMS says " + std::to_string(n));
         words_of(line, w);
         if (w.size() != ncol)
@@ -200,7 +201,7 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
             if (m != std::floor(m) || std::abs(m) > 2e9) in.fail("image counter is not an integer");
             return static_cast<std::int32_t>(m);
         };
-        if (c.has_images) {
+        if (images_given) {
             c.ix[j] = image(c_ix);
             c.iy[j] = image(c_iy);
         }
@@ -212,7 +213,6 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
             wrap_coordinate(xx, m, c.box.xlo, lx);
             c.x[j] = xx;
             c.ix[j] = c_xu >= 0 ? m : c.ix[j] + m;
-            c.has_images = c.has_images || c_xu >= 0;
         }
         if (c_y >= 0) c.y[j] = v[c_y];
         else {

@@ -20,6 +20,15 @@ Output::Output(const std::string& path, bool binary) : m_path(path)
         m_stdout = true;
         return;
     }
+    // A device or a pipe (say /dev/null, /dev/full, a fifo) is written in place:
+    // renaming a temporary over it would replace the device with a file.
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        m_direct = true;
+        m_file.open(path, binary ? std::ios::out | std::ios::binary : std::ios::out);
+        if (!m_file) throw Failure(path + ": cannot open for writing");
+        return;
+    }
     // The temporary lives in the target's folder so the rename stays on one file system.
     auto slash = path.rfind('/');
     std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
@@ -42,7 +51,7 @@ Output::Output(const std::string& path, bool binary) : m_path(path)
 
 Output::~Output()
 {
-    if (!m_stdout && !m_committed) {
+    if (!m_stdout && !m_direct && !m_committed) {
         m_file.close();
         std::remove(m_temp.c_str());
     }
@@ -62,6 +71,11 @@ void Output::commit()
     bool ok = static_cast<bool>(m_file);
     m_file.close();
     ok = ok && !m_file.fail();
+    if (m_direct) {
+        if (!ok) throw Failure(m_path + ": write error");
+        m_committed = true;
+        return;
+    }
     if (ok) {
         // fsync so that a crash of the machine after the rename cannot expose an empty file.
         int fd = ::open(m_temp.c_str(), O_RDONLY);

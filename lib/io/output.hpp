@@ -23,7 +23,7 @@ public:
 private:
     std::string m_path, m_temp;
     std::ofstream m_file;
-    bool m_stdout = false, m_committed = false;
+    bool m_stdout = false, m_direct = false, m_committed = false;
 };
 
 /// Write a whole file atomically from a callback that fills the stream.
