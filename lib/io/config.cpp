@@ -206,6 +206,12 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
             c.iy[j] = image(c_iy);
         }
         // Plain x is kept exactly as written; unwrapped or scaled forms are mapped into the box.
+        // Image counters are 32-bit: a coordinate a billion boxes away is corrupt, not a grain.
+        auto check_far = [&](double u, double lo, double l) {
+            if (std::abs(u - lo) > 1e9 * l) in.fail("coordinate " + to_text(u) + " is absurdly far outside the box");
+        };
+        if (c_x < 0) check_far(c_xu >= 0 ? v[c_xu] : c.box.xlo + v[c_xs] * lx, c.box.xlo, lx);
+        if (c_y < 0) check_far(c_yu >= 0 ? v[c_yu] : c.box.ylo + v[c_ys] * ly, c.box.ylo, ly);
         if (c_x >= 0) c.x[j] = v[c_x];
         else {
             double xx = c_xu >= 0 ? v[c_xu] : c.box.xlo + v[c_xs] * lx;
