@@ -33,8 +33,13 @@ inline std::string display_name(const std::string& path) { return path == "-" ? 
 inline std::string InputError::located() const
 {
     std::string s = display_name(file);
-    if (line > 0) s += ":" + std::to_string(line);
-    return s + ": " + what();
+    if (line > 0) {
+        s += ':';
+        s += std::to_string(line);
+    }
+    s += ": ";
+    s += what();
+    return s;
 }
 
 } // namespace gran
