@@ -19,6 +19,9 @@ namespace {
 constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
 constexpr int nvals = 8;
+// Below this many grains the threads cost more than they bring (and spin-waiting threads
+// on a busy machine cost a lot): run serially. Results are the same either way.
+constexpr std::size_t parallel_threshold = 2048;
 
 template <class T> void permute(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& tmp)
 {
@@ -259,7 +262,8 @@ void System::rebuild()
         }
     };
     const long nl = static_cast<long>(n);
-#pragma omp parallel for schedule(static)
+    const bool par = n >= parallel_threshold;
+#pragma omp parallel for schedule(static) if (par)
     for (long i = 0; i < nl; ++i) {
         std::int32_t c = 0;
         scan(i, [&](std::int32_t) { ++c; });
@@ -270,7 +274,7 @@ void System::rebuild()
     new_pi.resize(np);
     new_pj.resize(np);
     std::vector<double> new_ft(np, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
     for (long i = 0; i < nl; ++i) {
         std::int32_t k = count[i];
         scan(i, [&](std::int32_t j) { new_pj[k++] = j; });
@@ -358,7 +362,7 @@ void System::compute_forces(bool advance_history)
     const double *SX = sx.data(), *SY = sy.data(), *VX = vx.data(), *VY = vy.data(), *W = w.data();
     const double *A = a.data(), *IM = inv_m.data();
 
-#pragma omp parallel
+#pragma omp parallel if (n >= parallel_threshold)
     {
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbp); ++b) {
@@ -563,7 +567,7 @@ void System::advance()
     double *AX = ax.data(), *AY = ay.data(), *AW = aw.data(), *JX = jx.data(), *JY = jy.data(), *JW = jw.data();
     const double *BX = bsx.data(), *BY = bsy.data();
     if (gear) {
-#pragma omp parallel for schedule(static) reduction(max : max_disp2)
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= parallel_threshold)
         for (long i = 0; i < nl; ++i) {
             SX[i] += (VX[i] * dt + AX[i] * dt2h + JX[i] * dt3s) * ilx;
             SY[i] += (VY[i] * dt + AY[i] * dt2h + JY[i] * dt3s) * ily;
@@ -577,7 +581,7 @@ void System::advance()
             max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
         }
     } else {
-#pragma omp parallel for schedule(static) reduction(max : max_disp2)
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= parallel_threshold)
         for (long i = 0; i < nl; ++i) {
             VX[i] += 0.5 * dt * AX[i];
             VY[i] += 0.5 * dt * AY[i];
@@ -599,7 +603,7 @@ void System::advance()
     const double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
     const double *IM = inv_m.data(), *II = inv_I.data();
     const double cr = gear_c0 * dt2h, cv = gear_c1 * 0.5 * dt, cj = gear_c3 * 3.0 / dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (long b = 0; b < static_cast<long>(nbg); ++b) {
         const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
         double ke = 0;

@@ -1,0 +1,293 @@
+// Engine invariants: energy, momentum, integrator convergence, neighbour list
+// against brute force, determinism across thread counts and exact resume.
+#include <catch2/catch.hpp>
+
+#include <omp.h>
+
+#include <cmath>
+#include <set>
+
+#include "core/random.hpp"
+#include "dem/biaxial.hpp"
+#include "dem/checkpoint.hpp"
+#include "dem/prepare.hpp"
+#include "dem/system.hpp"
+
+using namespace gran;
+using namespace gran::dem;
+
+namespace {
+
+/// A random gas with random velocities (speed ~ v), contacts happen as it moves.
+io::Configuration moving_gas(std::size_t n, std::uint64_t seed, double phi, double v)
+{
+    PrepareOptions o;
+    o.n = n;
+    o.seed = seed;
+    o.phi0 = phi;
+    io::Configuration c = random_gas(o);
+    c.has_velocities = true;
+    c.vx.resize(n);
+    c.vy.resize(n);
+    c.omega.assign(n, 0);
+    Random rng(seed + 99);
+    double px = 0, py = 0, m = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        c.vx[i] = rng.uniform(-v, v);
+        c.vy[i] = rng.uniform(-v, v);
+        const double mi = M_PI * c.radius[i] * c.radius[i];
+        px += mi * c.vx[i];
+        py += mi * c.vy[i];
+        m += mi;
+    }
+    for (std::size_t i = 0; i < n; ++i) { // zero total momentum
+        c.vx[i] -= px / m;
+        c.vy[i] -= py / m;
+    }
+    return c;
+}
+
+double total_energy(const System& s) { return s.obs.ke + s.obs.elastic; }
+
+/// Bitwise equality of the full state.
+bool same_state(const System& a, const System& b)
+{
+    return a.id == b.id && a.sx == b.sx && a.sy == b.sy && a.vx == b.vx && a.vy == b.vy && a.w == b.w &&
+           a.ax == b.ax && a.jx == b.jx && a.pi == b.pi && a.pj == b.pj && a.pft == b.pft && a.imx == b.imx &&
+           a.cx.L == b.cx.L && a.cx.L1 == b.cx.L1 && a.cy.L == b.cy.L && a.step == b.step && a.obs.sxx == b.obs.sxx;
+}
+
+/// A loaded, compressed, frictional system driven like the biaxial test.
+System driven(Integrator integ, std::size_t n = 3000)
+{
+    System s;
+    s.p.mu = 0.5;
+    s.p.zeta = 0.3;
+    s.p.integrator = integ;
+    s.p.dt = 2e-3;
+    s.load(moving_gas(n, 11, 0.5, 0.5));
+    s.cy.mode = CellAxis::Mode::strain_rate;
+    s.cy.L_ref = s.cy.L;
+    s.cy.de = 2e-6;
+    s.cx.mode = CellAxis::Mode::stress_mass;
+    s.cx.target = 0.5;
+    s.cx.mass = 50;
+    s.initial_forces();
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("the cell list finds exactly the pairs a brute-force search finds", "[dem][neighbours]")
+{
+    System s;
+    s.load(moving_gas(2000, 5, 0.5, 0));
+    std::set<std::pair<std::int64_t, std::int64_t>> found, brute;
+    for (std::size_t k = 0; k < s.pi.size(); ++k)
+        found.insert(std::minmax(s.id[s.pi[k]], s.id[s.pj[k]]));
+    const double Lx = s.cx.L, Ly = s.cy.L;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t j = i + 1; j < s.size(); ++j) {
+            double dx = (s.sx[j] - s.sx[i]) * Lx, dy = (s.sy[j] - s.sy[i]) * Ly;
+            dx -= Lx * std::nearbyint(dx / Lx);
+            dy -= Ly * std::nearbyint(dy / Ly);
+            const double cut = s.a[i] + s.a[j] + s.p.skin;
+            if (dx * dx + dy * dy < cut * cut) brute.insert(std::minmax(s.id[i], s.id[j]));
+        }
+    CHECK(found.size() == s.pi.size()); // no pair listed twice
+    CHECK(found == brute);
+}
+
+TEST_CASE("without friction and damping the total energy is conserved, with a drift bound per integrator", "[dem][energy]")
+{
+    for (Integrator integ : {Integrator::verlet, Integrator::gear}) {
+        System s;
+        s.p.zeta = 0;
+        s.p.mu = 0;
+        s.p.integrator = integ;
+        s.p.dt = 0.02 * std::sqrt(M_PI * 0.25 / 1000);
+        s.load(moving_gas(400, 3, 0.6, 0.5));
+        const double e0 = total_energy(s);
+        double worst = 0;
+        std::int64_t contacts = 0;
+        for (int k = 0; k < 20000; ++k) {
+            s.advance();
+            worst = std::max(worst, std::abs(total_energy(s) / e0 - 1));
+            contacts += s.obs.contacts;
+        }
+        INFO(integrator_name(integ) << ": worst relative energy error " << worst);
+        CHECK(contacts > 20000); // collisions did happen
+        // Verlet is symplectic (bounded error ~ dt^2); Gear is not, but at this step still tight.
+        CHECK(worst < (integ == Integrator::verlet ? 1e-3 : 5e-3));
+        CHECK(worst > 0); // the measure is alive
+    }
+}
+
+TEST_CASE("total momentum stays zero in a driven frictional system", "[dem][momentum]")
+{
+    for (Integrator integ : {Integrator::verlet, Integrator::gear}) {
+        System s = driven(integ, 800);
+        double p_scale = 0;
+        for (std::size_t i = 0; i < s.size(); ++i) p_scale += std::hypot(s.vx[i], s.vy[i]) / s.inv_m[i];
+        for (int k = 0; k < 3000; ++k) s.advance();
+        double px, py;
+        s.momentum(px, py);
+        INFO(integrator_name(integ));
+        // pair forces are applied as exact opposites; only summation rounding remains
+        CHECK(std::abs(px) < 1e-12 * p_scale);
+        CHECK(std::abs(py) < 1e-12 * p_scale);
+    }
+}
+
+TEST_CASE("Gear and Verlet converge to each other as the time step shrinks", "[dem][integrators]")
+{
+    // A few frictional, damped oblique collisions over a fixed time.
+    auto final_state = [](Integrator integ, double dt) {
+        io::Configuration c;
+        c.box = {0, 20, 0, 20};
+        c.has_velocities = true;
+        c.resize(3);
+        c.id = {1, 2, 3};
+        c.x = {5, 6.2, 5.6};
+        c.y = {5, 5.3, 6.4};
+        c.radius = {0.5, 0.6, 0.7};
+        c.vx = {0.2, -0.2, 0};
+        c.vy = {0.05, 0, -0.2};
+        c.omega = {0, 0.1, 0};
+        System s;
+        s.p.mu = 0.4;
+        s.p.zeta = 0.3;
+        s.p.integrator = integ;
+        s.p.dt = dt;
+        s.load(c);
+        const int steps = static_cast<int>(std::lround(3.0 / dt));
+        for (int k = 0; k < steps; ++k) s.advance();
+        return s.configuration();
+    };
+    auto distance = [&](double dt) {
+        auto g = final_state(Integrator::gear, dt), v = final_state(Integrator::verlet, dt);
+        double d = 0;
+        for (std::size_t i = 0; i < 3; ++i)
+            d = std::max({d, std::abs(g.x[i] - v.x[i]), std::abs(g.y[i] - v.y[i]), std::abs(g.vx[i] - v.vx[i])});
+        return d;
+    };
+    const double d1 = distance(2e-3), d2 = distance(1e-3), d3 = distance(5e-4);
+    INFO("differences " << d1 << " " << d2 << " " << d3);
+    CHECK(d1 > 0);
+    // both are at least first-order accurate here (contact onsets fall between steps): the gap must shrink
+    CHECK(d2 < 0.7 * d1);
+    CHECK(d3 < 0.7 * d2);
+}
+
+TEST_CASE("results are bit-identical from run to run and for any number of threads", "[dem][determinism]")
+{
+    for (Integrator integ : {Integrator::gear, Integrator::verlet}) {
+        const int saved = omp_get_max_threads();
+        auto run = [&](int threads) {
+            omp_set_num_threads(threads);
+            System s = driven(integ);
+            for (int k = 0; k < 300; ++k) s.advance();
+            return s;
+        };
+        System a = run(1), b = run(2), c = run(2), d = run(3);
+        omp_set_num_threads(saved);
+        INFO(integrator_name(integ));
+        CHECK(a.rebuilds > 2); // the run exercised rebuilds, sorting and history transfer
+        CHECK(a.obs.contacts > 100);
+        CHECK(same_state(a, b));
+        CHECK(same_state(b, c));
+        CHECK(same_state(a, d));
+    }
+}
+
+TEST_CASE("a run resumed from a checkpoint continues bit-identically", "[dem][checkpoint]")
+{
+    for (Integrator integ : {Integrator::gear, Integrator::verlet}) {
+        System full = driven(integ, 1500);
+        for (int k = 0; k < 400; ++k) full.advance();
+
+        System half = driven(integ, 1500);
+        for (int k = 0; k < 170; ++k) half.advance();
+        BiaxialState st;
+        st.rows = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+        st.targets.push_back({"0.01", 0.01, true, false, 0.0101});
+        const std::string bytes = encode_checkpoint(half, st);
+        System resumed;
+        BiaxialState st2;
+        decode_checkpoint(bytes, "mem", resumed, st2);
+        CHECK(st2.rows == st.rows);
+        REQUIRE(st2.targets.size() == 1);
+        CHECK(st2.targets[0].text == "0.01");
+        CHECK(st2.targets[0].eps1_a == 0.0101);
+        for (int k = 170; k < 400; ++k) resumed.advance();
+        INFO(integrator_name(integ));
+        CHECK(same_state(full, resumed));
+    }
+}
+
+TEST_CASE("a corrupt or truncated checkpoint is rejected", "[dem][checkpoint]")
+{
+    System s = driven(Integrator::gear, 200);
+    BiaxialState st;
+    std::string bytes = encode_checkpoint(s, st);
+    System r;
+    BiaxialState b;
+    std::string cut = bytes.substr(0, bytes.size() / 2);
+    CHECK_THROWS_WITH(decode_checkpoint(cut, "x", r, b), Catch::Contains("size mismatch"));
+    std::string flipped = bytes;
+    flipped[bytes.size() / 3] ^= 1;
+    CHECK_THROWS_WITH(decode_checkpoint(flipped, "x", r, b), Catch::Contains("checksum"));
+    CHECK_THROWS_WITH(decode_checkpoint("GRANCONF....", "x", r, b), Catch::Contains("magic"));
+}
+
+TEST_CASE("isotropic stress control brings a gas to sigma3 in static equilibrium", "[dem][prepare]")
+{
+    PrepareOptions o;
+    o.n = 150;
+    o.seed = 4;
+    o.tol_stress = 2e-3;
+    o.tol_ke = 1e-7;
+    o.tol_force = 3e-3;
+    PrepareResult r = prepare(o);
+    CHECK(r.sxx == Approx(1.0).margin(2e-3));
+    CHECK(r.syy == Approx(1.0).margin(2e-3));
+    CHECK(r.packing_fraction > 0.80); // a jammed frictionless packing
+    CHECK(r.packing_fraction < 0.88);
+    CHECK(r.coordination > 3.5); // near isostatic (4) minus rattlers
+    CHECK(r.config.has_reference);
+    CHECK(r.config.reference.lx() == r.config.box.lx());
+}
+
+TEST_CASE("the biaxial protocol holds sigma_xx at sigma3 and compresses at the set strain rate", "[dem][biaxial]")
+{
+    PrepareOptions o;
+    o.n = 150;
+    o.seed = 4;
+    o.tol_stress = 2e-3;
+    o.tol_ke = 1e-7;
+    o.tol_force = 3e-3;
+    io::Configuration c = prepare(o).config;
+    BiaxialRun run;
+    BiaxialPhysics ph;
+    ph.inertial = 1e-3; // fast, for a short test
+    run.start(c, ph);
+    BiaxialOutputs out;
+    out.until = 0.01;
+    out.curve_every = 1e-3;
+    run.run(out);
+    const auto& rows = run.curve();
+    REQUIRE(rows.size() >= 11 * 11);
+    double mean_sxx = 0;
+    int count = 0;
+    for (std::size_t k = 11 * 3; k < rows.size(); k += 11) {
+        mean_sxx += rows[k + 6];
+        ++count;
+    }
+    // the lateral stress fluctuates about sigma3 (a 150-grain sample is noisy)
+    CHECK(mean_sxx / count == Approx(1.0).margin(0.1));
+    // eps1 advances by exactly the strain rate times the time
+    const std::size_t last = rows.size() - 11;
+    CHECK(rows[last + 2] == Approx(run.st.strain_rate * rows[last + 1]).epsilon(1e-9));
+    CHECK(rows[last + 2] >= 0.01);
+    CHECK(rows[last + 7] > 0.1); // deviator built up
+}
