@@ -1,0 +1,62 @@
+// Coarse-graining of a triangle gradient field over nested square cells
+// (DESIGN section 4), the null-test shuffle, and the per-cell map of one level.
+#pragma once
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "strain/gradient.hpp"
+
+namespace gran::strain {
+
+/// Which invariants to compute.
+struct FieldSet {
+    bool div = true, shear = true;
+};
+
+/// Parse "div", "shear", "div,shear" (any order); throws UsageError naming --fields.
+FieldSet parse_fields(const std::string& list);
+
+/// One row of the scale table. level −1 is the mesh row (every triangle its own
+/// cell, W = 0); level k tiles the cell with 2^k × 2^k cells of width W = Lx/2^k.
+/// L is the mean over the non-empty cells of sqrt(their triangles' area), div the
+/// mean |δεv| and shear the mean δγ of the cells' area-weighted mean gradients.
+struct ScaleRow {
+    int level = 0;
+    double W = 0, L = 0;
+    std::size_t ncells = 0;
+    double div = 0, shear = 0;
+};
+
+/// The deepest level with at least one triangle per cell on average (4^k <= n).
+int default_max_level(std::size_t triangles);
+/// Deepest level accepted (4^11 cells).
+inline constexpr int max_level_limit = 11;
+
+/// The scale table: the mesh row, then levels 0 .. max_level. Cells are aligned with
+/// the box's lower corner; a triangle belongs to the cell holding its centroid
+/// (wrapped periodically). Cells without triangles, or whose triangles all have zero
+/// area, are skipped; zero-area triangles are left out of the mesh row too.
+std::vector<ScaleRow> coarse_grain(const TriangleField& f, const FieldSet& fields, int max_level);
+
+/// One cell of a map: its centre, L = sqrt(area of its triangles), the signed
+/// divergence, its modulus, and the shear of its mean gradient.
+struct CellValue {
+    double cx, cy, L, div, absdiv, shear;
+};
+/// The non-empty cells of one level, row by row from the lower corner (x fastest).
+std::vector<CellValue> cell_map(const TriangleField& f, const FieldSet& fields, int level);
+
+/// Null test: permute the gradients randomly among the triangles (same geometry).
+void shuffle_gradients(TriangleField& f, std::uint64_t seed);
+
+/// `level W L ncells div shear` (a column only for each requested field).
+void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
+                       const Box& box);
+/// `cx cy L div absdiv shear` (div and absdiv only with div, shear only with shear),
+/// with `# level K` and `# cellsize Wx Wy`.
+void write_cell_map(std::ostream& out, const std::vector<CellValue>& cells, const FieldSet& fields,
+                    const Box& box, int level);
+
+} // namespace gran::strain

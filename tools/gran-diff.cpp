@@ -1,0 +1,38 @@
+// gran-diff: the displacement of every grain between two configurations.
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/config.hpp"
+#include "io/output.hpp"
+#include "strain/displacement.hpp"
+
+int main(int argc, char** argv)
+{
+    gran::cli::Tool tool("gran-diff", "[OPTION]... A B",
+        "Displacements of the grains from configuration A (time t1) to B (t2). Each may be a\n"
+        "LAMMPS text dump or a .gran binary (detected from the content; - for standard input).\n"
+        "Grains are matched by id, in any order. With image counters (ix iy) in both files the\n"
+        "motion is unwrapped with them; otherwise the image of the grain in B nearest to the\n"
+        "affine image of its position in A is taken (the boxes may move and change size), and\n"
+        "a grain that moved more than a quarter of the cell beyond the affine motion is refused.\n"
+        "Different grain sets or non-finite values: exit 1.");
+    std::string a = "-", b = "-", output;
+    tool.output_option(output);
+    tool.positional("a", a);
+    tool.positional("b", b);
+    tool.epilog(
+        "Output columns: id x y u v r, rows sorted by id. x y: the position at t1 wrapped into\n"
+        "A's box; u v: the displacement of that copy (an image at (x, y) + h1*n moves by\n"
+        "(u, v) + (h2 - h1)*n, h the diagonal cell matrix); r: the radius. Metadata:\n"
+        "'# cell Lx Ly' and '# origin xlo ylo' (A's box), '# cell2' and '# origin2' (B's box).");
+    tool.example("gran-diff snap_0.gran snap_1.gran | gran-grad | gran-cg");
+    tool.example("gran-diff a.dump b.dump -o displacements.txt");
+    return tool.run(argc, argv, [&] {
+        if (a == "-" && b == "-") throw gran::UsageError("expected two configurations A B");
+        auto ca = gran::io::read_configuration(a);
+        auto cb = gran::io::read_configuration(b);
+        auto d = gran::strain::displacements(ca, cb, a, b);
+        gran::io::Output out(output);
+        gran::strain::write_displacements(out.stream(), d);
+        out.commit();
+    });
+}

@@ -1,0 +1,52 @@
+// gran-grad: periodic Delaunay triangulation of the grain centres and the
+// displacement gradient of every triangle.
+#include "core/cli.hpp"
+#include "core/error.hpp"
+#include "io/config.hpp"
+#include "io/output.hpp"
+#include "strain/displacement.hpp"
+#include "strain/gradient.hpp"
+
+int main(int argc, char** argv)
+{
+    gran::cli::Tool tool("gran-grad", "[OPTION]... [DISPLACEMENTS | A B]",
+        "Triangulate the grain centres of DISPLACEMENTS (a gran-diff table; - or nothing for\n"
+        "standard input), or of configuration A with B's displacements, with the periodic\n"
+        "Delaunay triangulation of the rectangular cell (CGAL, exact predicates): every triangle\n"
+        "of the periodic tiling once, 2N triangles covering the cell, lattices included. Writes\n"
+        "each triangle's displacement gradient (that of the linear interpolant); a periodic\n"
+        "image at r + h1*n is displaced by u + (h2 - h1)*n, so boundary triangles carry the\n"
+        "cell's deformation.");
+    std::string input = "-", second, output;
+    bool vertices = false;
+    tool.output_option(output);
+    tool.flag("vertices", vertices, "add the columns x1 y1 x2 y2 x3 y3 (vertex positions, for maps)");
+    tool.positional("displacements", input);
+    tool.positional("b", second);
+    tool.epilog(
+        "Output columns: i j k cx cy area dudx dudy dvdx dvdy. i j k: vertex grain ids,\n"
+        "counter-clockwise, smallest first; cx cy: centroid wrapped into the cell; dudx = du/dx\n"
+        "etc. Rows sorted by (i, j, k). Metadata: # cell, # origin, # cell2, # origin2.\n"
+        "Invariants (gran-cg): div = dudx + dvdy; shear = sqrt((dudx - dvdy)^2 + (dudy + dvdx)^2)\n"
+        "(the true shear invariant; a minus sign in the second square would measure rotation).\n"
+        "Degenerate triangles (|2*area| <= 1e-12 * longest edge^2) get area |2*area|/2 and the\n"
+        "least-squares gradient along their longest edge: never NaN. Points closer than\n"
+        "2^-42 of the cell are refused (exit 1).");
+    tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
+    tool.example("gran-grad a.dump b.dump -o triangles.txt");
+    return tool.run(argc, argv, [&] {
+        gran::strain::DisplacementField d;
+        if (second.empty()) {
+            d = gran::strain::read_displacements(input);
+        } else {
+            if (input == "-" && second == "-") throw gran::UsageError("A and B cannot both be standard input");
+            auto a = gran::io::read_configuration(input);
+            auto b = gran::io::read_configuration(second);
+            d = gran::strain::displacements(a, b, input, second);
+        }
+        auto field = gran::strain::triangulate_gradients(d, vertices);
+        gran::io::Output out(output);
+        gran::strain::write_triangles(out.stream(), field);
+        out.commit();
+    });
+}
