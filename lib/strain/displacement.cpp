@@ -71,8 +71,8 @@ DisplacementField displacements(const io::Configuration& a, const io::Configurat
             ? da + " has " + std::to_string(a.size()) + " grains, " + db + " has " + std::to_string(b.size()) + "; "
             : std::string();
         if (a_left && (!b_left || a.id[oa[p]] < b.id[ob[q]]))
-            throw InputError(name_b, 0, counts + "grain " + std::to_string(a.id[oa[p]]) + " of " + da + " is missing");
-        throw InputError(name_a, 0, counts + "grain " + std::to_string(b.id[ob[q]]) + " of " + db + " is missing");
+            throw InputError(name_b, 0, counts + "no grain " + std::to_string(a.id[oa[p]]) + " (present in " + da + ")");
+        throw InputError(name_a, 0, counts + "no grain " + std::to_string(b.id[ob[q]]) + " (present in " + db + ")");
     }
     if (a.size() == 0) throw InputError(name_a, 0, "no grains");
 

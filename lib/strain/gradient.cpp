@@ -70,7 +70,9 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
         r.k = d.id[vc];
         r.g = gradient(e1, e2, du1, du2);
         r.area = 0.5 * std::abs(cross(e1, e2));
-        const Vec2 pa{d.x[va] + T.nx[a] * lx, d.y[va] + T.ny[a] * ly};
+        // From vertex a's own position, so the result does not depend on which copy of
+        // the triangle the triangulation reported.
+        const Vec2 pa{d.x[va], d.y[va]};
         double cx = pa.x + (e1.x + e2.x) / 3, cy = pa.y + (e1.y + e2.y) / 3;
         std::int32_t mx = 0, my = 0;
         wrap_coordinate(cx, mx, d.box.xlo, lx);

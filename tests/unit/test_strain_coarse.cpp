@@ -1,0 +1,158 @@
+// Tests of lib/strain/coarse: coarse-graining a hand-made triangle table against
+// values computed by hand, field selection, the map, the null-test shuffle.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/table.hpp"
+#include "strain/coarse.hpp"
+
+using namespace gran;
+
+namespace {
+
+/// Cell 4 × 2 with lower corner (1, −1); level 1 cells are 2 × 1.
+strain::TriangleField hand_made()
+{
+    strain::TriangleField f;
+    f.box = {1, 5, -1, 1};
+    f.box2 = f.box;
+    auto add = [&](double cx, double cy, double a, strain::Gradient g) {
+        f.cx.push_back(cx);
+        f.cy.push_back(cy);
+        f.area.push_back(a);
+        f.grad.push_back(g);
+    };
+    add(1.5, -0.5, 1, {1, 0, 0, 0});   // cell (0, 0)
+    add(2.5, -0.8, 3, {0, 0, 0, -1});  // cell (0, 0)
+    add(4.0, 0.5, 2, {0, 1, 1, 0});    // cell (1, 1)
+    add(5.2, 0.5, 2, {2, 0, 0, 2});    // outside: its image at x = 1.2 is in cell (0, 1)
+    return f;
+}
+
+} // namespace
+
+TEST_CASE("coarse-graining a hand-made table gives the hand-computed values", "[strain][coarse]")
+{
+    auto f = hand_made();
+    REQUIRE(strain::default_max_level(f.size()) == 1);
+    auto rows = strain::coarse_grain(f, {}, 1);
+    REQUIRE(rows.size() == 3);
+    // Mesh row: |div| = 1, 1, 0, 4; shear = 1, 1, 2, 0; L = sqrt(area).
+    REQUIRE(rows[0].level == -1);
+    REQUIRE(rows[0].W == 0);
+    REQUIRE(rows[0].ncells == 4);
+    REQUIRE(rows[0].L == Approx((1 + std::sqrt(3.0) + 2 * std::sqrt(2.0)) / 4));
+    REQUIRE(rows[0].div == Approx(1.5));
+    REQUIRE(rows[0].shear == Approx(1.0));
+    // Level 0: mean gradient (5, 2, 2, 1)/8: div 0.75, shear hypot(0.5, 0.5).
+    REQUIRE(rows[1].level == 0);
+    REQUIRE(rows[1].W == 4);
+    REQUIRE(rows[1].ncells == 1);
+    REQUIRE(rows[1].L == Approx(std::sqrt(8.0)));
+    REQUIRE(rows[1].div == Approx(0.75));
+    REQUIRE(rows[1].shear == Approx(std::sqrt(0.5)));
+    // Level 1: cells (0,0) [div −0.5, shear 1, L 2], (1,1) [0, 2, √2], (0,1) [4, 0, √2]; (1,0) empty.
+    REQUIRE(rows[2].level == 1);
+    REQUIRE(rows[2].W == 2);
+    REQUIRE(rows[2].ncells == 3);
+    REQUIRE(rows[2].L == Approx((2 + 2 * std::sqrt(2.0)) / 3));
+    REQUIRE(rows[2].div == Approx(1.5));
+    REQUIRE(rows[2].shear == Approx(1.0));
+}
+
+TEST_CASE("zero-area triangles and empty cells are skipped", "[strain][coarse]")
+{
+    auto f = hand_made();
+    // A zero-area sliver alone in cell (1, 0), with a huge gradient.
+    f.cx.push_back(4);
+    f.cy.push_back(-0.5);
+    f.area.push_back(0);
+    f.grad.push_back({1e300, 0, 0, 1e300});
+    auto rows = strain::coarse_grain(f, {}, 1);
+    REQUIRE(rows[0].ncells == 4);
+    REQUIRE(rows[0].div == Approx(1.5));
+    REQUIRE(rows[1].div == Approx(0.75));
+    REQUIRE(rows[2].ncells == 3);
+    REQUIRE(rows[2].div == Approx(1.5));
+}
+
+TEST_CASE("the per-cell map lists the non-empty cells with signed divergence", "[strain][coarse]")
+{
+    auto f = hand_made();
+    auto cells = strain::cell_map(f, {}, 1);
+    REQUIRE(cells.size() == 3);
+    // Row by row from the lower corner: (0,0), then (0,1) and (1,1) of the upper row.
+    REQUIRE(cells[0].cx == 2);
+    REQUIRE(cells[0].cy == -0.5);
+    REQUIRE(cells[0].div == Approx(-0.5));
+    REQUIRE(cells[0].absdiv == Approx(0.5));
+    REQUIRE(cells[0].shear == Approx(1));
+    REQUIRE(cells[0].L == Approx(2));
+    REQUIRE(cells[1].cx == 2);
+    REQUIRE(cells[1].cy == 0.5);
+    REQUIRE(cells[1].div == Approx(4));
+    REQUIRE(cells[2].cx == 4);
+    REQUIRE(cells[2].shear == Approx(2));
+    std::ostringstream s;
+    strain::write_cell_map(s, cells, {true, false}, f.box, 1);
+    auto t = io::parse_table(s.str(), "map");
+    REQUIRE(t.columns == std::vector<std::string>{"cx", "cy", "L", "div", "absdiv"});
+    REQUIRE(t.meta_numbers("cellsize", 2) == std::vector<double>{2, 1});
+}
+
+TEST_CASE("only the requested fields are computed and written", "[strain][coarse]")
+{
+    auto f = hand_made();
+    auto both = strain::coarse_grain(f, strain::parse_fields("div,shear"), 1);
+    auto div = strain::coarse_grain(f, strain::parse_fields("div"), 1);
+    auto shear = strain::coarse_grain(f, strain::parse_fields("shear"), 1);
+    for (std::size_t r = 0; r < both.size(); ++r) {
+        REQUIRE(div[r].div == both[r].div);
+        REQUIRE(div[r].shear == 0);
+        REQUIRE(shear[r].shear == both[r].shear);
+        REQUIRE(shear[r].div == 0);
+    }
+    std::ostringstream s;
+    strain::write_scale_table(s, div, strain::parse_fields("div"), f.box);
+    auto t = io::parse_table(s.str(), "scales");
+    REQUIRE(t.columns == std::vector<std::string>{"level", "W", "L", "ncells", "div"});
+    REQUIRE(t.at(0, 0) == -1);
+    REQUIRE_THROWS_AS(strain::parse_fields("div,rot"), UsageError);
+    REQUIRE_THROWS_AS(strain::parse_fields(""), UsageError);
+}
+
+TEST_CASE("the null-test shuffle permutes the gradients reproducibly", "[strain][coarse]")
+{
+    strain::TriangleField f;
+    f.box = {0, 1, 0, 1};
+    for (int t = 0; t < 100; ++t) {
+        f.cx.push_back((t % 10 + 0.5) / 10);
+        f.cy.push_back((t / 10 + 0.5) / 10);
+        f.area.push_back(0.01);
+        f.grad.push_back({double(t), 0, 0, 0.5 * t});
+    }
+    auto a = f, b = f, c = f;
+    strain::shuffle_gradients(a, 7);
+    strain::shuffle_gradients(b, 7);
+    strain::shuffle_gradients(c, 8);
+    auto key = [](const strain::TriangleField& g) {
+        std::vector<double> k;
+        for (const auto& x : g.grad) k.push_back(x.dudx);
+        return k;
+    };
+    REQUIRE(key(a) == key(b));
+    REQUIRE(key(a) != key(c));
+    REQUIRE(key(a) != key(f));
+    auto sorted = key(a);
+    std::sort(sorted.begin(), sorted.end());
+    REQUIRE(sorted == key(f));
+    // Equal areas: the whole-cell mean is unchanged, finer levels are not.
+    auto r0 = strain::coarse_grain(f, {}, 2), r1 = strain::coarse_grain(a, {}, 2);
+    REQUIRE(r1[1].div == Approx(r0[1].div).margin(1e-12));
+    REQUIRE(r1[0].div == Approx(r0[0].div));
+    REQUIRE(r1[3].div != Approx(r0[3].div));
+}
