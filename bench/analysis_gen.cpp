@@ -8,6 +8,8 @@
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "io/config.hpp"
+#include "io/numbers.hpp"
+#include "io/output.hpp"
 
 int main(int argc, char** argv)
 {
@@ -84,7 +86,23 @@ int main(int argc, char** argv)
             c2.ix[i] = no_images ? 0 : ix;
             c2.iy[i] = no_images ? 0 : iy;
         }
-        gran::io::write_configuration(a, c1, gran::io::format_from_extension(a));
-        gran::io::write_configuration(b, c2, gran::io::format_from_extension(b));
+        auto write = [&](const std::string& path, const gran::io::Configuration& c) {
+            if (!no_images || gran::io::format_from_extension(path) == gran::io::ConfigFormat::binary) {
+                gran::io::write_configuration(path, c, gran::io::format_from_extension(path));
+                return;
+            }
+            // A dump without the ix iy columns, as LAMMPS writes for `dump custom id type x y radius`.
+            gran::io::write_atomically(path, [&](std::ostream& out) {
+                using gran::io::to_text;
+                out << "ITEM: TIMESTEP\n" << c.timestep << "\nITEM: NUMBER OF ATOMS\n" << c.size()
+                    << "\nITEM: BOX BOUNDS pp pp pp\n" << to_text(c.box.xlo) << ' ' << to_text(c.box.xhi) << '\n'
+                    << to_text(c.box.ylo) << ' ' << to_text(c.box.yhi) << "\n-0.5 0.5\nITEM: ATOMS id type x y radius\n";
+                for (std::size_t i = 0; i < c.size(); ++i)
+                    out << c.id[i] << ' ' << c.type[i] << ' ' << to_text(c.x[i]) << ' ' << to_text(c.y[i]) << ' '
+                        << to_text(c.radius[i]) << '\n';
+            });
+        };
+        write(a, c1);
+        write(b, c2);
     });
 }

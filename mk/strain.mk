@@ -7,3 +7,14 @@ $(B)/bench/%: $(B)/bench/%.o $(ARCHIVE)
 	$(CXX) $(CXXFLAGS_ALL) $< $(ARCHIVE) $(LDLIBS_ALL) -o $@
 
 -include $(B)/bench/analysis_gen.d $(B)/bench/analysis_stages.d
+
+# The shipped sample pairs in data_samples/strain (regenerate with `make strain-samples`):
+# a.dump/b.dump carry image counters, nb_a.dump/nb_b.dump do not (minimum image);
+# both have a box with a non-zero origin that moves and changes size between the frames.
+.PHONY: strain-samples
+strain-samples: $(ANALYSIS_GEN)
+	@mkdir -p data_samples/strain
+	$(ANALYSIS_GEN) -n 60 --seed 3 --x0 -12.5 --y0 3.25 --strain 2e-3 --shift 0.37 \
+	    data_samples/strain/a.dump data_samples/strain/b.dump
+	$(ANALYSIS_GEN) -n 40 --seed 4 --x0 100.25 --y0 -7 --strain 5e-3 --shift -0.6 --no-images \
+	    data_samples/strain/nb_a.dump data_samples/strain/nb_b.dump

@@ -15,7 +15,7 @@ int main(int argc, char** argv)
         "affine image of its position in A is taken (the boxes may move and change size), and\n"
         "a grain that moved more than a quarter of the cell beyond the affine motion is refused.\n"
         "Different grain sets or non-finite values: exit 1.");
-    std::string a = "-", b = "-", output;
+    std::string a = "-", b, output;
     tool.output_option(output);
     tool.positional("a", a);
     tool.positional("b", b);
@@ -27,7 +27,8 @@ int main(int argc, char** argv)
     tool.example("gran-diff snap_0.gran snap_1.gran | gran-grad | gran-cg");
     tool.example("gran-diff a.dump b.dump -o displacements.txt");
     return tool.run(argc, argv, [&] {
-        if (a == "-" && b == "-") throw gran::UsageError("expected two configurations A B");
+        if (b.empty()) throw gran::UsageError("expected two configurations A B");
+        if (a == "-" && b == "-") throw gran::UsageError("A and B cannot both be standard input");
         auto ca = gran::io::read_configuration(a);
         auto cb = gran::io::read_configuration(b);
         auto d = gran::strain::displacements(ca, cb, a, b);
