@@ -18,3 +18,11 @@ strain-samples: $(ANALYSIS_GEN)
 	    data_samples/strain/a.dump data_samples/strain/b.dump
 	$(ANALYSIS_GEN) -n 40 --seed 4 --x0 100.25 --y0 -7 --strain 5e-3 --shift -0.6 --no-images \
 	    data_samples/strain/nb_a.dump data_samples/strain/nb_b.dump
+
+# `make bench-analysis`: times the analysis pipe at N = 10 000, 45 000, 180 000.
+.PHONY: bench-analysis
+bench-analysis: tools $(ANALYSIS_GEN) $(ANALYSIS_STAGES)
+	@mkdir -p bench/results
+	bash bench/analysis.sh $(BIN) $(B)/bench build/bench-analysis > bench/results/analysis.txt.tmp
+	mv bench/results/analysis.txt.tmp bench/results/analysis.txt
+	@cat bench/results/analysis.txt
