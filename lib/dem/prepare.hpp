@@ -19,7 +19,7 @@ struct PrepareOptions {
     double phi0 = 0.4;              ///< packing fraction of the initial gas
     double sigma3 = 1;
     double dt_factor = 0.1;         ///< dt = c sqrt(m_min / k_n)
-    double rate_inertial = 1e-3;    ///< largest compression rate as an inertial number
+    double rate_inertial = 3e-3;    ///< largest compression rate as an inertial number
     double tol_stress = 1e-3;       ///< |sigma_aa / sigma3 - 1| below this, both axes
     double tol_ke = 1e-8;           ///< kinetic energy per grain / (sigma3 <d>^2) below this
     double tol_force = 1e-3;        ///< mean |net force| / mean contact normal force below this

@@ -323,6 +323,15 @@ void System::index_pairs()
     m_pfx.assign(np, 0);
     m_pfy.assign(np, 0);
     m_pflag.assign(np, 0);
+    m_peta.resize(np);
+    m_mass.resize(n);
+    m_inertia.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        m_mass[i] = 1.0 / inv_m[i];
+        m_inertia[i] = 1.0 / inv_I[i];
+    }
+    const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
+    for (std::size_t k = 0; k < np; ++k) m_peta[k] = eta0 * std::sqrt(1.0 / (inv_m[pi[k]] + inv_m[pj[k]]));
     m_fx.resize(n);
     m_fy.resize(n);
     m_tq.resize(n);
@@ -339,15 +348,15 @@ void System::check_rebuild(double max_disp2)
 
 // ------------------------------------------------------------------ forces
 
-void System::compute_forces(bool advance_history)
+void System::compute_forces(int stage)
 {
+    const bool advance_history = stage != 0;
     const std::size_t n = size(), np = pi.size();
     const double Lx = cx.L, Ly = cy.L;
     // Affine rate h' h^-1 of the cell: enters every relative velocity, across the boundary or not.
     const double ex = cx.L1 / Lx, ey = cy.L1 / Ly;
     const double k_n = p.k_n, k_t = p.k_n * p.kt_ratio, mu = p.mu;
     const double dt = advance_history ? p.dt : 0.0;
-    const double eta0 = 2 * p.zeta * std::sqrt(k_n); // eta = 2 zeta sqrt(m_ij k_n)
     const double lim = p.max_overlap;
     const std::size_t nbp = (np + pair_block - 1) / pair_block, nbg = (n + grain_block - 1) / grain_block;
     m_block.assign((nbp + nbg) * nvals, 0.0);
@@ -360,7 +369,15 @@ void System::compute_forces(bool advance_history)
     double* PFY = m_pfy.data();
     std::uint8_t* FLAG = m_pflag.data();
     const double *SX = sx.data(), *SY = sy.data(), *VX = vx.data(), *VY = vy.data(), *W = w.data();
-    const double *A = a.data(), *IM = inv_m.data();
+    const double *A = a.data(), *IM = inv_m.data(), *II = inv_I.data();
+    const double* ETA = m_peta.data();
+    const double *MM = m_mass.data(), *MI = m_inertia.data();
+    // integrator state for the fused correction
+    double *MSX = sx.data(), *MSY = sy.data(), *MVX = vx.data(), *MVY = vy.data(), *MW = w.data();
+    double *AX = ax.data(), *AY = ay.data(), *AW = aw.data(), *JX = jx.data(), *JY = jy.data(), *JW = jw.data();
+    const double dtc = p.dt, dt2h = 0.5 * dtc * dtc;
+    const double cr = gear_c0 * dt2h, cv = gear_c1 * 0.5 * dtc, cj = gear_c3 * 3.0 / dtc;
+    const double ilx = 1.0 / Lx, ily = 1.0 / Ly;
 
 #pragma omp parallel if (n >= parallel_threshold)
     {
@@ -392,8 +409,7 @@ void System::compute_forces(bool advance_history)
                 const double vry = VY[j] - VY[i] + ey * dy;
                 const double v_n = vrx * nx + vry * ny;                           // > 0 separating
                 const double v_t = -vrx * ny + vry * nx - (A[i] * W[i] + A[j] * W[j]); // along t = (-n_y, n_x)
-                const double eta = eta0 * std::sqrt(1.0 / (IM[i] + IM[j]));
-                double f_n = k_n * delta - eta * v_n;
+                double f_n = k_n * delta - ETA[k] * v_n; // eta = 2 zeta sqrt(m_ij k_n)
                 if (f_n < 0) f_n = 0; // never attractive
                 double f_t = FT[k] + k_t * v_t * dt;
                 const double f_max = mu * f_n;
@@ -430,7 +446,7 @@ void System::compute_forces(bool advance_history)
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbg); ++b) {
             const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
-            double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1;
+            double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1, ke = 0;
             for (std::size_t i = i0; i < i1; ++i) {
                 double fx = 0, fy = 0, t = 0;
                 for (std::int32_t k = FIRST[i]; k < FIRST[i + 1]; ++k) {
@@ -448,14 +464,36 @@ void System::compute_forces(bool advance_history)
                 FY[i] = fy;
                 TQ[i] = A[i] * t; // torque of f_t t at lever arm a_i (same sign on both grains)
                 if (!std::isfinite(fx + fy + t) && bad < 0) bad = static_cast<double>(i);
-                const double m = 1.0 / IM[i];
+                const double m = MM[i];
                 kxx += m * VX[i] * VX[i];
                 kyy += m * VY[i] * VY[i];
                 kxy += m * VX[i] * VY[i];
                 unb += std::sqrt(fx * fx + fy * fy);
+                if (stage == 0) continue;
+                // Integrator correction, fused here to stream through the grains once.
+                const double gx = fx * IM[i], gy = fy * IM[i], gw = TQ[i] * II[i];
+                if (stage == 1) { // Gear corrector with Delta a = F/m - a_predicted
+                    const double dx = gx - AX[i], dy = gy - AY[i], dw = gw - AW[i];
+                    MSX[i] += cr * dx * ilx;
+                    MSY[i] += cr * dy * ily;
+                    MVX[i] += cv * dx;
+                    MVY[i] += cv * dy;
+                    MW[i] += cv * dw;
+                    JX[i] += cj * dx;
+                    JY[i] += cj * dy;
+                    JW[i] += cj * dw;
+                } else { // Verlet second half kick
+                    MVX[i] += 0.5 * dtc * gx;
+                    MVY[i] += 0.5 * dtc * gy;
+                    MW[i] += 0.5 * dtc * gw;
+                }
+                AX[i] = gx;
+                AY[i] = gy;
+                AW[i] = gw;
+                ke += 0.5 * ((MVX[i] * MVX[i] + MVY[i] * MVY[i]) * m + MW[i] * MW[i] * MI[i]);
             }
             double* o = bg + b * nvals;
-            o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad;
+            o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad; o[5] = ke;
         }
     }
     Observables o;
@@ -467,10 +505,10 @@ void System::compute_forces(bool advance_history)
         o.sliding += static_cast<std::int64_t>(v[6]);
         if (v[7] >= 0 && bad_pair < 0) bad_pair = v[7];
     }
-    double kxx = 0, kyy = 0, kxy = 0;
+    double kxx = 0, kyy = 0, kxy = 0, ke = 0;
     for (std::size_t b = 0; b < nbg; ++b) {
         const double* v = bg + b * nvals;
-        kxx += v[0]; kyy += v[1]; kxy += v[2]; o.sum_unbalanced += v[3];
+        kxx += v[0]; kyy += v[1]; kxy += v[2]; o.sum_unbalanced += v[3]; ke += v[5];
         if (v[4] >= 0 && bad_grain < 0) bad_grain = v[4];
     }
     if (bad_grain >= 0) {
@@ -493,13 +531,13 @@ void System::compute_forces(bool advance_history)
     o.sxx = o.sxx_c + kxx / area;
     o.syy = o.syy_c + kyy / area;
     o.sxy = o.sxy_c + kxy / area;
-    o.ke = obs.ke;
+    o.ke = stage == 0 ? obs.ke : ke;
     obs = o;
 }
 
 void System::initial_forces()
 {
-    compute_forces(false);
+    compute_forces(0);
     const std::size_t n = size();
     for (std::size_t i = 0; i < n; ++i) {
         ax[i] = m_fx[i] * inv_m[i];
@@ -593,50 +631,9 @@ void System::advance()
         }
     }
     check_rebuild(max_disp2);
-    compute_forces(true);
-
-    // Corrector (Gear) or second half kick (Verlet); kinetic energy in fixed blocks.
-    const std::size_t nbg = (n + grain_block - 1) / grain_block;
-    std::vector<double> ke_block(nbg, 0.0);
-    SX = sx.data(); SY = sy.data(); VX = vx.data(); VY = vy.data(); W = w.data();
-    AX = ax.data(); AY = ay.data(); AW = aw.data(); JX = jx.data(); JY = jy.data(); JW = jw.data();
-    const double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
-    const double *IM = inv_m.data(), *II = inv_I.data();
+    compute_forces(gear ? 1 : 2);
+    const double ke = obs.ke;
     const double cr = gear_c0 * dt2h, cv = gear_c1 * 0.5 * dt, cj = gear_c3 * 3.0 / dt;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-    for (long b = 0; b < static_cast<long>(nbg); ++b) {
-        const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
-        double ke = 0;
-        for (std::size_t i = i0; i < i1; ++i) {
-            const double fx = FX[i] * IM[i], fy = FY[i] * IM[i], fw = TQ[i] * II[i];
-            if (gear) {
-                const double dx = fx - AX[i], dy = fy - AY[i], dw = fw - AW[i];
-                SX[i] += cr * dx * ilx;
-                SY[i] += cr * dy * ily;
-                VX[i] += cv * dx;
-                VY[i] += cv * dy;
-                W[i] += cv * dw;
-                AX[i] = fx;
-                AY[i] = fy;
-                AW[i] = fw;
-                JX[i] += cj * dx;
-                JY[i] += cj * dy;
-                JW[i] += cj * dw;
-            } else {
-                AX[i] = fx;
-                AY[i] = fy;
-                AW[i] = fw;
-                VX[i] += 0.5 * dt * fx;
-                VY[i] += 0.5 * dt * fy;
-                W[i] += 0.5 * dt * fw;
-            }
-            ke += 0.5 * ((VX[i] * VX[i] + VY[i] * VY[i]) / IM[i] + W[i] * W[i] / II[i]);
-        }
-        ke_block[b] = ke;
-    }
-    double ke = 0;
-    for (double v : ke_block) ke += v;
-    obs.ke = ke;
 
     auto correct_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
         if (c.mode != CellAxis::Mode::stress_mass) return;

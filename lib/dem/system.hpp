@@ -135,12 +135,16 @@ public:
     void index_pairs();
 
 private:
-    void compute_forces(bool advance_history);
+    /// stage 0: initial evaluation (no history increment, no integration);
+    /// 1: Gear corrector, 2: Verlet second half kick, fused with the per-grain accumulation.
+    void compute_forces(int stage);
     void check_rebuild(double max_disp2);
     void fail_instability(const std::string& what) const;
 
     std::vector<double> m_fx, m_fy, m_tq;       ///< net force and torque per grain
     std::vector<double> m_pfx, m_pfy;           ///< per-pair force on i
+    std::vector<double> m_peta;                 ///< per-pair damping eta = 2 zeta sqrt(m_ij k_n)
+    std::vector<double> m_mass, m_inertia;      ///< 1/inv_m, 1/inv_I (no divisions in the loops)
     std::vector<std::uint8_t> m_pflag;          ///< 1 contact, 2 sliding
     std::vector<std::int32_t> m_first;          ///< pairs with i as first: [m_first[i], m_first[i+1])
     std::vector<std::int32_t> m_second_begin;   ///< CSR of pairs with i as second
