@@ -19,6 +19,7 @@ namespace {
 constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
 constexpr int nvals = 8;
+constexpr int lanes = 8; // partial sums per pair block (fixed: part of the summation order)
 // Below this many grains the threads cost more than they bring (and spin-waiting threads
 // on a busy machine cost a lot): run serially. Results are the same either way.
 constexpr std::size_t parallel_threshold = 2048;
@@ -384,59 +385,101 @@ void System::compute_forces(int stage)
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbp); ++b) {
             const std::size_t k0 = b * pair_block, k1 = std::min(np, k0 + pair_block);
-            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1;
-            std::int64_t nc = 0, ns = 0;
-            for (std::size_t k = k0; k < k1; ++k) {
-                const std::int32_t i = PI[k], j = PJ[k];
-                const double dx = wrap_half(SX[j] - SX[i]) * Lx;
-                const double dy = wrap_half(SY[j] - SY[i]) * Ly;
-                const double R = A[i] + A[j];
-                const double r2 = dx * dx + dy * dy;
-                if (!(r2 < R * R)) {
-                    FT[k] = 0; // contact lost: history reset
-                    PFX[k] = 0;
-                    PFY[k] = 0;
-                    FLAG[k] = 0;
-                    continue;
+            // Groups of `lanes` pairs: their grain data is gathered with scalar loads into short
+            // arrays (hardware gathers are slow), then a branch-free body runs as vectors. Each
+            // lane keeps its own partial sums, so the order of every addition is fixed by the
+            // source: the same result for any vector width and any thread count.
+            alignas(64) double acc_xx[lanes] = {}, acc_yy[lanes] = {}, acc_xy[lanes] = {}, acc_el[lanes] = {},
+                               acc_fn[lanes] = {}, acc_nc[lanes] = {}, acc_ns[lanes] = {}, acc_ov[lanes] = {};
+            for (std::size_t g = k0; g < k1; g += lanes) {
+                const int m = static_cast<int>(std::min<std::size_t>(lanes, k1 - g));
+                alignas(64) double gdx[lanes], gdy[lanes], gdvx[lanes], gdvy[lanes], gai[lanes], gaj[lanes],
+                    gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
+                for (int l = 0; l < m; ++l) {
+                    const std::size_t k = g + l;
+                    const std::int32_t i = PI[k], j = PJ[k];
+                    gdx[l] = SX[j] - SX[i];
+                    gdy[l] = SY[j] - SY[i];
+                    gdvx[l] = VX[j] - VX[i];
+                    gdvy[l] = VY[j] - VY[i];
+                    gai[l] = A[i];
+                    gaj[l] = A[j];
+                    gwi[l] = W[i];
+                    gwj[l] = W[j];
+                    gft[l] = FT[k];
+                    geta[l] = ETA[k];
                 }
-                const double r = std::sqrt(r2);
-                const double inv_r = 1.0 / r;
-                const double nx = dx * inv_r, ny = dy * inv_r; // unit normal from i to j
-                const double delta = R - r;                    // overlap
-                if (delta > lim * std::min(A[i], A[j]) && bad < 0) bad = static_cast<double>(k);
-                // Relative velocity of j with respect to i: fluctuations plus the affine part.
-                const double vrx = VX[j] - VX[i] + ex * dx;
-                const double vry = VY[j] - VY[i] + ey * dy;
-                const double v_n = vrx * nx + vry * ny;                           // > 0 separating
-                const double v_t = -vrx * ny + vry * nx - (A[i] * W[i] + A[j] * W[j]); // along t = (-n_y, n_x)
-                double f_n = k_n * delta - ETA[k] * v_n; // eta = 2 zeta sqrt(m_ij k_n)
-                if (f_n < 0) f_n = 0; // never attractive
-                double f_t = FT[k] + k_t * v_t * dt;
-                const double f_max = mu * f_n;
-                std::uint8_t flag = 1;
-                if (std::abs(f_t) > f_max) {
-                    f_t = std::copysign(f_max, f_t); // Coulomb slip
-                    flag = 3;
+                for (int l = m; l < lanes; ++l) { // padding lanes: apart, no contact
+                    gdx[l] = gdy[l] = 0.25;
+                    gdvx[l] = gdvy[l] = gwi[l] = gwj[l] = gft[l] = geta[l] = 0;
+                    gai[l] = gaj[l] = 1e-6;
                 }
-                FT[k] = f_t;
-                FLAG[k] = flag;
-                // Force on i: -f_n n + f_t t; on j the opposite.
-                const double Fx = -f_n * nx - f_t * ny;
-                const double Fy = -f_n * ny + f_t * nx;
-                PFX[k] = Fx;
-                PFY[k] = Fy;
-                // sigma_ab = (1/A) sum f_a l_b with f the force on j and l = r_j - r_i.
-                sxx -= Fx * dx;
-                syy -= Fy * dy;
-                sxy -= 0.5 * (Fx * dy + Fy * dx);
-                el += 0.5 * k_n * delta * delta;
-                sfn += f_n;
-                ++nc;
-                ns += flag >> 1;
+                alignas(64) double oft[lanes], ofx[lanes], ofy[lanes], ofl[lanes];
+                for (int l = 0; l < lanes; ++l) {
+                    const double sdx = gdx[l], sdy = gdy[l];
+                    const double dx = (sdx > 0.5 ? sdx - 1.0 : (sdx < -0.5 ? sdx + 1.0 : sdx)) * Lx;
+                    const double dy = (sdy > 0.5 ? sdy - 1.0 : (sdy < -0.5 ? sdy + 1.0 : sdy)) * Ly;
+                    const double R = gai[l] + gaj[l];
+                    const double r2 = dx * dx + dy * dy;
+                    const double c = r2 < R * R ? 1.0 : 0.0;       // contact
+                    const double r = std::sqrt(c > 0 ? r2 : R * R + 1.0);
+                    const double inv_r = 1.0 / r;
+                    const double nx = dx * inv_r, ny = dy * inv_r; // unit normal from i to j
+                    const double delta = c > 0 ? R - r : 0.0;      // overlap
+                    // Relative velocity of j with respect to i: fluctuations plus the affine part.
+                    const double vrx = gdvx[l] + ex * dx;
+                    const double vry = gdvy[l] + ey * dy;
+                    const double v_n = vrx * nx + vry * ny;                                        // > 0 separating
+                    const double v_t = -vrx * ny + vry * nx - (gai[l] * gwi[l] + gaj[l] * gwj[l]); // along t = (-n_y, n_x)
+                    const double fn0 = k_n * delta - geta[l] * v_n; // eta = 2 zeta sqrt(m_ij k_n)
+                    const double f_n = (c > 0 && fn0 > 0) ? fn0 : 0.0; // never attractive, 0 when open
+                    const double ft0 = c > 0 ? gft[l] + k_t * v_t * dt : 0.0; // history reset when open
+                    const double f_max = mu * f_n;
+                    const double sl = std::abs(ft0) > f_max ? 1.0 : 0.0;
+                    const double f_t = sl > 0 ? std::copysign(f_max, ft0) : ft0; // Coulomb slip
+                    oft[l] = f_t;
+                    ofl[l] = c + 2 * sl;
+                    // Force on i: -f_n n + f_t t; on j the opposite.
+                    const double Fx = -f_n * nx - f_t * ny;
+                    const double Fy = -f_n * ny + f_t * nx;
+                    ofx[l] = Fx;
+                    ofy[l] = Fy;
+                    // sigma_ab = (1/A) sum f_a l_b with f the force on j and l = r_j - r_i.
+                    acc_xx[l] -= Fx * dx;
+                    acc_yy[l] -= Fy * dy;
+                    acc_xy[l] -= 0.5 * (Fx * dy + Fy * dx);
+                    acc_el[l] += 0.5 * k_n * delta * delta;
+                    acc_fn[l] += f_n;
+                    acc_nc[l] += c;
+                    acc_ns[l] += sl;
+                    const double ov = delta / (gai[l] < gaj[l] ? gai[l] : gaj[l]);
+                    acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
+                }
+                for (int l = 0; l < m; ++l) {
+                    const std::size_t k = g + l;
+                    FT[k] = oft[l];
+                    PFX[k] = ofx[l];
+                    PFY[k] = ofy[l];
+                    FLAG[k] = static_cast<std::uint8_t>(ofl[l]);
+                }
             }
+            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0;
+            double nc = 0, ns = 0;
+            for (int l = 0; l < lanes; ++l) {
+                sxx += acc_xx[l]; syy += acc_yy[l]; sxy += acc_xy[l]; el += acc_el[l]; sfn += acc_fn[l];
+                nc += acc_nc[l]; ns += acc_ns[l];
+                ovmax = std::max(ovmax, acc_ov[l]);
+            }
+            if (!(ovmax <= lim)) // rare: find the first offending pair of the block
+                for (std::size_t k = k0; k < k1 && bad < 0; ++k) {
+                    const std::int32_t i = PI[k], j = PJ[k];
+                    const double dx = wrap_half(SX[j] - SX[i]) * Lx, dy = wrap_half(SY[j] - SY[i]) * Ly;
+                    const double d = A[i] + A[j] - std::sqrt(dx * dx + dy * dy);
+                    if (!(d <= lim * std::min(A[i], A[j]))) bad = static_cast<double>(k);
+                }
             double* o = bp + b * nvals;
             o[0] = sxx; o[1] = syy; o[2] = sxy; o[3] = el; o[4] = sfn;
-            o[5] = static_cast<double>(nc); o[6] = static_cast<double>(ns); o[7] = bad;
+            o[5] = nc; o[6] = ns; o[7] = bad;
         }
         // Per grain, in a fixed order: pairs where it is first (contiguous), then where it is second.
         const std::int32_t* FIRST = m_first.data();
