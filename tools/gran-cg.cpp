@@ -18,7 +18,9 @@ int main(int argc, char** argv)
         "invariant (printed sources show a minus sign in the second square: that is rotation).");
     std::string input = "-", output, fields_text = "div,shear", map_file;
     std::optional<std::uint64_t> shuffle_seed, levels, map_level;
+    int threads = 0;
     tool.output_option(output);
+    tool.threads_option(threads);
     tool.option("fields", fields_text, "LIST", "compute only these invariants: div, shear or both");
     tool.option("shuffle", shuffle_seed, "SEED", "null test: shuffle the gradients among the triangles first");
     tool.option("levels", levels, "N", "levels 0 .. N-1 (default: down to about one triangle per cell, 4^k <= triangles)");
@@ -34,6 +36,7 @@ int main(int argc, char** argv)
     tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
     tool.example("gran-cg triangles.txt --fields shear --map-level 5 --map shear_map.txt -o scales.txt");
     return tool.run(argc, argv, [&] {
+        gran::cli::require_non_negative("threads", threads);
         const auto fields = gran::strain::parse_fields(fields_text);
         if (!map_file.empty() && !map_level) throw gran::UsageError("--map needs --map-level K");
         if (map_file.empty() && map_level) throw gran::UsageError("--map-level needs --map FILE");
@@ -44,7 +47,7 @@ int main(int argc, char** argv)
             throw gran::UsageError("--levels must be between 1 and " + std::to_string(limit + 1));
         if (map_level && *map_level > std::uint64_t(limit))
             throw gran::UsageError("--map-level must be between 0 and " + std::to_string(limit));
-        auto tris = gran::strain::read_triangles(input);
+        auto tris = gran::strain::read_triangles(input, threads);
         if (shuffle_seed) gran::strain::shuffle_gradients(tris, *shuffle_seed);
         const int deepest = levels ? int(*levels) - 1 : gran::strain::default_max_level(tris.size());
         auto rows = gran::strain::coarse_grain(tris, fields, deepest);

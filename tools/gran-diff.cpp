@@ -16,7 +16,9 @@ int main(int argc, char** argv)
         "a grain that moved more than a quarter of the cell beyond the affine motion is refused.\n"
         "Different grain sets or non-finite values: exit 1.");
     std::string a = "-", b, output;
+    int threads = 0;
     tool.output_option(output);
+    tool.threads_option(threads);
     tool.positional("a", a);
     tool.positional("b", b);
     tool.epilog(
@@ -27,13 +29,14 @@ int main(int argc, char** argv)
     tool.example("gran-diff snap_0.gran snap_1.gran | gran-grad | gran-cg");
     tool.example("gran-diff a.dump b.dump -o displacements.txt");
     return tool.run(argc, argv, [&] {
+        gran::cli::require_non_negative("threads", threads);
         if (b.empty()) throw gran::UsageError("expected two configurations A B");
         if (a == "-" && b == "-") throw gran::UsageError("A and B cannot both be standard input");
         auto ca = gran::io::read_configuration(a);
         auto cb = gran::io::read_configuration(b);
         auto d = gran::strain::displacements(ca, cb, a, b);
         gran::io::Output out(output);
-        gran::strain::write_displacements(out.stream(), d);
+        gran::strain::write_displacements(out.stream(), d, threads);
         out.commit();
     });
 }

@@ -19,7 +19,9 @@ int main(int argc, char** argv)
         "cell's deformation.");
     std::string input = "-", second, output;
     bool vertices = false;
+    int threads = 0;
     tool.output_option(output);
+    tool.threads_option(threads);
     tool.flag("vertices", vertices, "add the columns x1 y1 x2 y2 x3 y3 (vertex positions, for maps)");
     tool.positional("displacements", input);
     tool.positional("b", second);
@@ -35,9 +37,10 @@ int main(int argc, char** argv)
     tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
     tool.example("gran-grad a.dump b.dump -o triangles.txt");
     return tool.run(argc, argv, [&] {
+        gran::cli::require_non_negative("threads", threads);
         gran::strain::DisplacementField d;
         if (second.empty()) {
-            d = gran::strain::read_displacements(input);
+            d = gran::strain::read_displacements(input, threads);
         } else {
             if (input == "-" && second == "-") throw gran::UsageError("A and B cannot both be standard input");
             auto a = gran::io::read_configuration(input);
@@ -46,7 +49,7 @@ int main(int argc, char** argv)
         }
         auto field = gran::strain::triangulate_gradients(d, vertices);
         gran::io::Output out(output);
-        gran::strain::write_triangles(out.stream(), field);
+        gran::strain::write_triangles(out.stream(), field, threads);
         out.commit();
     });
 }

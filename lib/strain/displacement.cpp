@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "io/numbers.hpp"
+#include "io/table_parallel.hpp"
 
 namespace gran::strain {
 
@@ -112,20 +113,26 @@ DisplacementField displacements(const io::Configuration& a, const io::Configurat
     return d;
 }
 
-void write_displacements(std::ostream& out, const DisplacementField& d)
+void write_displacements(std::ostream& out, const DisplacementField& d, int threads)
 {
     io::TableWriter w(out, {"id", "x", "y", "u", "v", "r"});
     w.meta("cell", std::vector<double>{d.box.lx(), d.box.ly()});
     w.meta("cell2", std::vector<double>{d.box2.lx(), d.box2.ly()});
     w.meta("origin", std::vector<double>{d.box.xlo, d.box.ylo});
     w.meta("origin2", std::vector<double>{d.box2.xlo, d.box2.ylo});
-    constexpr double exact_limit = 9007199254740992.0; // 2^53: ids beyond it do not survive a double
-    for (std::size_t i = 0; i < d.size(); ++i) {
-        const double id = static_cast<double>(d.id[i]);
-        if (std::abs(id) >= exact_limit) throw Failure("grain id " + std::to_string(d.id[i]) + " is too large for a table");
-        w.row({id, d.x[i], d.y[i], d.u[i], d.v[i], d.r[i]});
-    }
     w.finish();
+    constexpr double exact_limit = 9007199254740992.0; // 2^53: ids beyond it do not survive a double
+    for (std::size_t i = 0; i < d.size(); ++i)
+        if (std::abs(static_cast<double>(d.id[i])) >= exact_limit)
+            throw Failure("grain id " + std::to_string(d.id[i]) + " is too large for a table");
+    io::write_rows_parallel(out, {"id", "x", "y", "u", "v", "r"}, d.size(), [&](std::size_t i, double* row) {
+        row[0] = static_cast<double>(d.id[i]);
+        row[1] = d.x[i];
+        row[2] = d.y[i];
+        row[3] = d.u[i];
+        row[4] = d.v[i];
+        row[5] = d.r[i];
+    }, threads);
 }
 
 namespace {
@@ -193,9 +200,9 @@ DisplacementField displacements_from_table(const io::Table& t)
     return d;
 }
 
-DisplacementField read_displacements(const std::string& path)
+DisplacementField read_displacements(const std::string& path, int threads)
 {
-    return displacements_from_table(io::read_table(path));
+    return displacements_from_table(io::read_table_parallel(path, threads));
 }
 
 } // namespace gran::strain

@@ -42,13 +42,14 @@ DisplacementField displacements(const io::Configuration& a, const io::Configurat
                                 Unwrap* used = nullptr);
 
 /// Write the table: `# cell`, `# cell2`, `# origin`, `# origin2`, then `id x y u v r`.
-void write_displacements(std::ostream& out, const DisplacementField& d);
+/// threads: for formatting the rows (0: one per core); the text does not depend on it.
+void write_displacements(std::ostream& out, const DisplacementField& d, int threads = 0);
 
 /// Read a displacement table (columns id x y u v, r optional; `# cell` and
 /// `# origin` required, `# cell2`/`# origin2` default to the t1 cell).
 /// Positions outside the cell are wrapped in (and u, v adjusted for the cell's
 /// deformation). Throws InputError.
 DisplacementField displacements_from_table(const io::Table& t);
-DisplacementField read_displacements(const std::string& path);
+DisplacementField read_displacements(const std::string& path, int threads = 0);
 
 } // namespace gran::strain

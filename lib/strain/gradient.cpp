@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "io/table_parallel.hpp"
 
 namespace gran::strain {
 
@@ -124,7 +125,7 @@ TriangleField triangulate_gradients(const DisplacementField& d, bool with_vertic
     return triangle_gradients(d, tris, with_vertices);
 }
 
-void write_triangles(std::ostream& out, const TriangleField& f)
+void write_triangles(std::ostream& out, const TriangleField& f, int threads)
 {
     std::vector<std::string> cols{"i", "j", "k", "cx", "cy", "area", "dudx", "dudy", "dvdx", "dvdy"};
     if (f.has_vertices)
@@ -134,9 +135,9 @@ void write_triangles(std::ostream& out, const TriangleField& f)
     w.meta("cell2", std::vector<double>{f.box2.lx(), f.box2.ly()});
     w.meta("origin", std::vector<double>{f.box.xlo, f.box.ylo});
     w.meta("origin2", std::vector<double>{f.box2.xlo, f.box2.ylo});
-    double row[16];
+    w.finish();
     const bool ids = f.i.size() == f.size();
-    for (std::size_t t = 0; t < f.size(); ++t) {
+    io::write_rows_parallel(out, cols, f.size(), [&](std::size_t t, double* row) {
         row[0] = ids ? static_cast<double>(f.i[t]) : 0;
         row[1] = ids ? static_cast<double>(f.j[t]) : 0;
         row[2] = ids ? static_cast<double>(f.k[t]) : 0;
@@ -148,9 +149,7 @@ void write_triangles(std::ostream& out, const TriangleField& f)
         row[8] = f.grad[t].dvdx;
         row[9] = f.grad[t].dvdy;
         if (f.has_vertices) std::copy(f.vertices.begin() + 6 * t, f.vertices.begin() + 6 * t + 6, row + 10);
-        w.row(row);
-    }
-    w.finish();
+    }, threads);
 }
 
 TriangleField triangles_from_table(const io::Table& t)
@@ -208,6 +207,9 @@ TriangleField triangles_from_table(const io::Table& t)
     return f;
 }
 
-TriangleField read_triangles(const std::string& path) { return triangles_from_table(io::read_table(path)); }
+TriangleField read_triangles(const std::string& path, int threads)
+{
+    return triangles_from_table(io::read_table_parallel(path, threads));
+}
 
 } // namespace gran::strain

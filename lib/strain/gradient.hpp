@@ -63,12 +63,13 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
 TriangleField triangulate_gradients(const DisplacementField& d, bool with_vertices = false,
                                     TriangulationInfo* info = nullptr);
 
-void write_triangles(std::ostream& out, const TriangleField& f);
+/// threads: for formatting the rows (0: one per core); the text does not depend on it.
+void write_triangles(std::ostream& out, const TriangleField& f, int threads = 0);
 
 /// Read a triangle table: `# cell`, `# origin` (`# cell2`, `# origin2` optional)
 /// and the columns cx cy area dudx dudy dvdx dvdy (i j k and the vertex columns
 /// when present). Throws InputError for a negative area.
 TriangleField triangles_from_table(const io::Table& t);
-TriangleField read_triangles(const std::string& path);
+TriangleField read_triangles(const std::string& path, int threads = 0);
 
 } // namespace gran::strain

@@ -1,0 +1,104 @@
+// Tests of lib/io/table_parallel (added for the strain tools' large tables): the
+// threaded reader and writer agree exactly with parse_table and TableWriter.
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "io/numbers.hpp"
+#include "io/table.hpp"
+#include "io/table_parallel.hpp"
+
+using namespace gran;
+
+namespace {
+
+std::string big_table(std::size_t rows, std::uint64_t seed, bool with_breaks)
+{
+    Random rng(seed);
+    std::string s = "# cell 3 4\n# origin 0.5 -1\n# a b c\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+        if (with_breaks && r % 9973 == 5000) s += "\n# cell 3 4\n# a b c\n"; // tables joined with cat
+        if (with_breaks && r % 7919 == 17) s += "   \n";
+        s += std::to_string(r) + " " + io::to_text(rng.uniform(-1, 1)) + "\t" + io::to_text(rng.uniform() * 1e-7) + "\n";
+    }
+    return s;
+}
+
+void require_same(const io::Table& a, const io::Table& b)
+{
+    REQUIRE(a.columns == b.columns);
+    REQUIRE(a.header_line == b.header_line);
+    REQUIRE(a.meta == b.meta);
+    REQUIRE(a.values == b.values);
+    REQUIRE(a.row_line == b.row_line);
+}
+
+std::size_t error_line(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.line;
+    }
+    return 0;
+}
+
+} // namespace
+
+TEST_CASE("the threaded table reader gives exactly parse_table's result", "[strain][io]")
+{
+    for (bool breaks : {false, true}) {
+        const std::string text = big_table(60000, 3, breaks);
+        auto serial = io::parse_table(text, "t");
+        for (int threads : {1, 2, 3, 7}) require_same(io::parse_table_parallel(text, "t", threads), serial);
+    }
+    const std::string small = big_table(10, 4, false);
+    require_same(io::parse_table_parallel(small, "t", 4), io::parse_table(small, "t"));
+}
+
+TEST_CASE("the threaded table reader reports errors at the same line", "[strain][io]")
+{
+    std::string text = big_table(60000, 5, true);
+    // A ragged row near the end, and a bad number in the middle.
+    std::string ragged = text;
+    ragged.insert(ragged.rfind('\n', ragged.size() - 2000) + 1, "1 2\n");
+    const std::size_t want = error_line([&] { io::parse_table(ragged, "t"); });
+    REQUIRE(want > 50000);
+    REQUIRE(error_line([&] { io::parse_table_parallel(ragged, "t", 3); }) == want);
+    std::string bad = text;
+    bad.insert(bad.find('\n', bad.size() / 2) + 1, "1 nan 2\n");
+    const std::size_t want2 = error_line([&] { io::parse_table(bad, "t"); });
+    REQUIRE(want2 > 1000);
+    REQUIRE(error_line([&] { io::parse_table_parallel(bad, "t", 2); }) == want2);
+}
+
+TEST_CASE("the threaded row writer writes exactly what TableWriter writes", "[strain][io]")
+{
+    Random rng(6);
+    std::vector<double> v(3 * 20000);
+    for (auto& x : v) x = rng.uniform(-1, 1) * 1e-5;
+    const std::vector<std::string> cols{"a", "b", "c"};
+    std::ostringstream serial, threaded;
+    {
+        io::TableWriter w(serial, cols);
+        w.meta("cell", std::vector<double>{1, 2});
+        for (std::size_t r = 0; r < 20000; ++r) w.row(&v[3 * r]);
+    }
+    {
+        io::TableWriter w(threaded, cols);
+        w.meta("cell", std::vector<double>{1, 2});
+        w.finish();
+        io::write_rows_parallel(threaded, cols, 20000, [&](std::size_t r, double* out) {
+            for (int k = 0; k < 3; ++k) out[k] = v[3 * r + k];
+        }, 3);
+    }
+    REQUIRE(threaded.str() == serial.str());
+    v[3 * 15000 + 2] = std::nan("");
+    std::ostringstream sink;
+    REQUIRE_THROWS_WITH(io::write_rows_parallel(sink, cols, 20000, [&](std::size_t r, double* out) {
+        for (int k = 0; k < 3; ++k) out[k] = v[3 * r + k];
+    }, 2), "row 15001, column 'c': value is not finite");
+}
