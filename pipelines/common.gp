@@ -1,0 +1,19 @@
+# Shared gnuplot settings. Called with fmt = 'png' or 'pdf', out = the file, and
+# w, h the size in inches (96 pixels per inch in PNG).
+if (!exists("w")) w = 8
+if (!exists("h")) h = 6
+if (fmt eq 'png') {
+    set terminal pngcairo enhanced size w*100, h*100 font 'Sans,11' linewidth 1.3
+} else {
+    set terminal pdfcairo enhanced size w, h font 'Sans,9' linewidth 1.1
+}
+set output out
+set encoding utf8
+set style fill solid 1.0 noborder
+set key box opaque samplen 2 spacing 1.1 font ',9'
+set grid lc rgb '#dddddd'
+# Colour scales: magma for magnitudes, a blue-white-red one for signed fields.
+magma = "defined (0 '#000004', 1 '#3b0f70', 2 '#8c2981', 3 '#de4968', 4 '#fe9f6d', 5 '#fcfdbf')"
+diverging = "defined (0 '#2166ac', 1 '#67a9cf', 2 '#f7f7f7', 3 '#ef8a62', 4 '#b2182b')"
+# A map: boxes x y dx dy value (map.awk), square cells, no grid.
+map_using = "u 1:2:($1-$3*1.01):($1+$3*1.01):($2-$4*1.01):($2+$4*1.01):5"

@@ -1,0 +1,14 @@
+# Figure 5: collapse of the divergence curves, y = ⟨|δε_v|⟩ L^ρ (normalised by the
+# mesh row) against x = L Δ^ν, Δ = (ε_c − ε_1)/ε_c, with the fitted exponents.
+stats dir.'/collapsed.dat' nooutput
+nb = STATS_blocks
+set logscale xy
+set palette @magma
+set cbrange [0:1.25]
+unset colorbox
+set key bottom right title sprintf("ρ_v = %.3g ± %.2g,  ν_v = %.3g ± %.2g\nε_c = ε_{cv} = %.4g", rho, rhoe, nu, nue, ec) font ',9'
+set xlabel 'L Δ^{ν_v}'
+set ylabel '⟨|δε_v|⟩ L^{ρ_v}'
+set title 'collapse of the divergence curves' font ',10'
+plot for [i=0:nb-1] dir.'/collapsed.dat' index i u 3:4:5 w yerrorlines pt 7 ps 0.6 lc palette frac (nb > 1 ? i/(nb-1.0) : 0) \
+     title sprintf('Δ = %.2g', real(word(dl, i + 1)))

@@ -1,0 +1,40 @@
+# Figure 6: (a) the multi-scale shear ⟨δγ⟩(L) normalised by its mesh-scale value at
+# the stages up to the peak (curves past saturation dashed grey, left out of the
+# fit); (b) their collapse with the fitted ρ_s, ν_s, ε_cs; (c) the shear map at ε_cs.
+set multiplot layout 1,3 margins 0.05,0.93,0.13,0.92 spacing 0.07,0
+stats dir.'/norm.dat' nooutput
+nb = STATS_blocks
+set logscale xy
+set palette @magma
+set cbrange [0:1.25]
+unset colorbox
+set key bottom right font ',8'
+set xlabel 'L / D_{max}'
+set ylabel '⟨δγ⟩(L) / ⟨δγ⟩_{mesh}'
+set title '(a) shear across scales' font ',10'
+issat(i) = real(word(eps, i + 1)) >= sat
+plot for [i=0:nb-1] dir.'/norm.dat' index i u 1:(issat(i) ? NaN : $2):3 w yerrorlines pt 7 ps 0.6 \
+     lc palette frac (nb > 1 ? i/(nb-1.0) : 0) title (issat(i) ? '' : sprintf('Δ_{peak} = %s', word(deltas, i + 1))), \
+     for [i=0:nb-1] dir.'/norm.dat' index i u 1:(issat(i) ? $2 : NaN):3 w yerrorlines pt 6 ps 0.6 dt 2 \
+     lc rgb '#888888' title (issat(i) ? sprintf('Δ_{peak} = %s, past saturation', word(deltas, i + 1)) : '')
+stats dir.'/collapsed.dat' nooutput
+nc = STATS_blocks
+set xlabel 'L Δ^{ν_s}'
+set ylabel '⟨δγ⟩ L^{ρ_s}'
+set title '(b) collapse of the unsaturated curves' font ',10'
+set key bottom right title sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g", rho, rhoe, nu, nue, ec, ece) font ',8'
+plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:4:5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? i/(nc-1.0) : 0) \
+     title sprintf('Δ = %.2g', real(word(dl, i + 1)))
+unset logscale
+unset grid
+unset key
+set size ratio -1
+set autoscale
+set xlabel 'x'
+set ylabel 'y'
+set title sprintf('(c) shear map at ε_{cs} = %.4g', ec) font ',10'
+set cbrange [0:cbmax]
+set colorbox
+set cblabel 'δγ'
+plot dir.'/map.dat' @map_using w boxxy fc palette
+unset multiplot

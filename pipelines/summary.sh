@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# figures/SCALE/summary.txt: the key numbers of DESIGN section 8, "key value err",
+# lengths in units of D_max (the largest grain diameter of the ensemble).
+# usage: summary.sh PEAKS DIV_COLLAPSE SHEAR_COLLAPSE SATURATION BAND DMAX
+set -euo pipefail
+peaks=$1 div=$2 shear=$3 sat=$4 band=$5 dmax=$6
+row() { # row KEY FILE PARAM: value and err of PARAM's line
+    awk -v k="$1" -v p="$3" '$1 == p { print k, $2, $3; found = 1 } END { exit !found }' "$2" ||
+        { echo "summary.sh: $2: no '$3' row" >&2; exit 1; }
+}
+d=$(cat "$dmax")
+echo "# key value err"
+row eps_cv "$peaks" eps_cv
+row eps_peak "$peaks" eps_peak
+row rho_v "$div" rho
+row nu_v "$div" nu
+row rho_s "$shear" rho
+row nu_s "$shear" nu
+row eps_cs "$shear" ec
+awk -v d="$d" '$1 == "Lsat" { printf "Lsat_over_Dmax %.6g %.3g\n", $2 / d, $3 / d }' "$sat"
+# Band width: mean over the maps, standard error combined with the profile's bin
+# resolution (bin / sqrt(12)).
+awk -v d="$d" '$1 == "width" { n++; w[n] = $2; s += $2; bin = $8 }
+    END {
+        if (!n) { print "summary.sh: no band width measured" > "/dev/stderr"; exit 1 }
+        m = s / n; v = 0; for (i = 1; i <= n; i++) v += (w[i] - m) ^ 2
+        se2 = n > 1 ? v / (n - 1) / n : 0
+        printf "band_width_over_Dmax %.6g %.3g\n", m / d, sqrt(se2 + bin * bin / 12) / d
+    }' "$band"

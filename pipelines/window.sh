@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Pass 2, one strain window of one sample: resume the sample's pass-1 run from the
+# latest kept checkpoint at or below the stage's eps1 (exact resume), take the pair
+# (eps1, eps1 + W), and write the triangle table of its displacement gradients.
+# The snapshots are temporary; only the triangle table is kept.
+# usage: window.sh BIN SAMPLE CKPT_DIR STAGE_FILE W OUT.tri THREADS
+set -euo pipefail
+bin=$1 sample=$2 ckdir=$3 e=$(cat "$4") w=$5 out=$6 threads=$7
+mkdir -p "$(dirname "$out")"
+tmp=$(mktemp -d "$(dirname "$out")/.window.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+# index.txt: "# file eps1 step"; pick the largest eps1 not above the target.
+ck=$(awk -v e="$e" '
+    /^#/ { if ($2 == "file") for (i = 2; i <= NF; i++) c[$i] = i - 1; next }
+    NF && $c["eps1"] <= e && (best == "" || $c["eps1"] > bestv) { best = $c["file"]; bestv = $c["eps1"] }
+    END { print best }' "$ckdir/index.txt")
+if [ -n "$ck" ]; then
+    case $ck in /*) ;; *) ck=$ckdir/$ck ;; esac
+    start=(--resume "$ck")
+else
+    start=("$sample")
+fi
+# Run a little past eps1 + W: snapshot a is the first step with eps1 >= e, b the
+# first with eps1 >= eps1(a) + W.
+until=$(awk -v e="$e" -v w="$w" 'BEGIN { printf "%.9g", e + 1.02 * w + 2e-5 }')
+"$bin/gran-biaxial" "${start[@]}" --until "$until" --snap-at "$e" --window "$w" \
+    --snap-dir "$tmp/snap" --threads "$threads" -q
+pair=$(awk '/^#/ { if ($2 == "file") for (i = 2; i <= NF; i++) c[$i] = i - 1; next }
+    NF { r[$c["role"]] = $c["file"] } END { if (!("a" in r) || !("b" in r)) exit 1; print r["a"], r["b"] }' \
+    "$tmp/snap/index.txt") || { echo "window.sh: $tmp/snap/index.txt: no snapshot pair" >&2; exit 1; }
+set -- $pair
+"$bin/gran-diff" "$tmp/snap/$1" "$tmp/snap/$2" | "$bin/gran-grad" - -o "$tmp/tri"
+mv "$tmp/tri" "$out"
