@@ -10,6 +10,7 @@
 # Prints: width W p P q Q bin B (lengths in the map's units).
 # usage: awk -v level=K [-v cell="Lx Ly" -v origin="x0 y0"] -f band.awk MAP
 function frac(v) { v = v - int(v); return v < 0 ? v + 1 : v }
+/^# cellsize / { cwx = $3; cwy = $4; next }
 /^# cell / { lx = $3; ly = $4; next }
 /^# origin / { x0 = $3; y0 = $4; haveo = 1; next }
 /^#/ { hdr = $0; next }
@@ -30,6 +31,7 @@ END {
     if (cell != "") { split(cell, t, " "); lx = t[1]; ly = t[2] }
     if (origin != "") { split(origin, t, " "); x0 = t[1]; y0 = t[2]; haveo = 1 }
     nc = 2 ^ level
+    if (cwx != "" && lx == "") { lx = cwx * nc; ly = cwy * nc }
     if (lx == "") { lx = (xmax - xmin) * nc / (nc - 1); ly = (ymax - ymin) * nc / (nc - 1) }
     if (!haveo) { x0 = xmin - lx / nc / 2; y0 = ymin - ly / nc / 2 }
     nb = 2 * nc

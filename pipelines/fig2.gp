@@ -14,7 +14,9 @@ do for [i=0:2] {
     e = real(word(ws, i + 1))
     set title sprintf("ε_1 = %.4g → %.4g", e, e + win)
     if (i == 2) { set colorbox user origin 0.92,0.2 size 0.015,0.6; set cblabel sprintf('δγ (δε_w = %g)', win) }
-    plot sprintf('%s/map%d.dat', dir, i) @map_using w boxxy fc palette
+    mapfile = sprintf('%s/map%d.dat', dir, i)
+    @map_range
+    plot mapfile @map_using w boxxy fc palette
     unset ylabel
     set format y ''
 }

@@ -20,7 +20,7 @@ do for [k=1:4] {
     }
 }
 plot dir.'/grains.dat' u 1:2:3 w circles fc rgb '#e8e8e8' fs solid 1.0 border lc rgb '#bbbbbb', \
-     '' u 1:2:($4*scale):($5*scale) w vectors head size 0.3,20 filled lc rgb '#08306b'
+     '' u 1:2:($4*scale):($5*scale) w vectors head size 0.4,20 filled lw 1.2 lc rgb '#08306b'
 unset arrow
 set size noratio
 set autoscale

@@ -5,7 +5,7 @@ set multiplot layout 1,3 margins 0.06,0.93,0.13,0.92 spacing 0.08,0
 stats dir.'/norm.dat' nooutput
 nb = STATS_blocks
 set logscale xy
-set key bottom right
+set key top right
 set xlabel 'L / D_{max}'
 set ylabel '⟨|δε_v|⟩(L) / ⟨|δε_v|⟩_{mesh}'
 set title '(a) divergence across scales' font ',10'
@@ -21,7 +21,7 @@ set xlabel 'ε_1'
 set ylabel 'ε_v'
 set title '(b) the stages on the ε_v curve' font ',10'
 set arrow 1 from ecv, graph 0 to ecv, graph 1 nohead dt 2 lc rgb '#1b7837'
-set xrange [0:*]
+set xrange [0:2*ecv]
 plot dir.'/mean.dat' u 1:2 w l lw 1.5 lc rgb '#006d2c' title 'ε_v', \
      dir.'/stages.dat' u 1:2:(column(0)/(nb > 1 ? nb-1.0 : 1)) w p pt 7 ps 1.2 lc palette title 'stages', \
      NaN w l dt 2 lc rgb '#1b7837' title sprintf('ε_{cv} = %.4g', ecv)
@@ -36,5 +36,8 @@ set title '(c) divergence map at ε_{cv}' font ',10'
 set palette @diverging
 set cbrange [-cbmax:cbmax]
 set cblabel 'δε_v'
-plot dir.'/map.dat' @map_using w boxxy fc palette
+set colorbox
+mapfile = dir.'/map.dat'
+@map_range
+plot mapfile @map_using w boxxy fc palette
 unset multiplot

@@ -8,7 +8,7 @@ set logscale xy
 set palette @magma
 set cbrange [0:1.25]
 unset colorbox
-set key bottom right font ',8'
+set key top right font ',8'
 set xlabel 'L / D_{max}'
 set ylabel '⟨δγ⟩(L) / ⟨δγ⟩_{mesh}'
 set title '(a) shear across scales' font ',10'
@@ -22,9 +22,11 @@ nc = STATS_blocks
 set xlabel 'L Δ^{ν_s}'
 set ylabel '⟨δγ⟩ L^{ρ_s}'
 set title '(b) collapse of the unsaturated curves' font ',10'
-set key bottom right title sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g", rho, rhoe, nu, nue, ec, ece) font ',8'
-plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:4:5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? i/(nc-1.0) : 0) \
-     title sprintf('Δ = %.2g', real(word(dl, i + 1)))
+set key top left title sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g", rho, rhoe, nu, nue, ec, ece) font ',8'
+plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? i/(nc-1.0) : 0) \
+     title (word(du, i + 1) eq '1' ? sprintf('Δ = %.2g', real(word(dl, i + 1))) : ''), \
+     for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? NaN : $4):5 w yerrorlines pt 6 ps 0.6 dt 2 lc rgb '#888888' \
+     title (word(du, i + 1) eq '1' ? '' : sprintf('Δ = %.2g, not fitted', real(word(dl, i + 1))))
 unset logscale
 unset grid
 unset key
@@ -36,5 +38,7 @@ set title sprintf('(c) shear map at ε_{cs} = %.4g', ec) font ',10'
 set cbrange [0:cbmax]
 set colorbox
 set cblabel 'δγ'
-plot dir.'/map.dat' @map_using w boxxy fc palette
+mapfile = dir.'/map.dat'
+@map_range
+plot mapfile @map_using w boxxy fc palette
 unset multiplot

@@ -39,7 +39,7 @@ ifeq ($(SCALE),paper)
 P_NSAMP := 50
 P_N := 10000
 P_I := 5e-5
-P_EPS := 0.04
+P_EPS := 0.025
 P_CURVE_EVERY := 5e-5
 P_SMOOTH := 1e-3
 P_CKPT_EVERY := 1e-3
@@ -54,7 +54,7 @@ else ifeq ($(SCALE),paper1)
 P_NSAMP := 1
 P_N := 10000
 P_I := 5e-5
-P_EPS := 0.04
+P_EPS := 0.025
 P_CURVE_EVERY := 5e-5
 P_SMOOTH := 1e-3
 P_CKPT_EVERY := 1e-3
@@ -68,7 +68,7 @@ else ifeq ($(SCALE),tiny)
 P_NSAMP := 2
 P_N := 300
 P_I := 4e-4
-P_EPS := 0.05
+P_EPS := 0.02
 P_CURVE_EVERY := 5e-4
 P_SMOOTH := 4e-3
 P_CKPT_EVERY := 4e-3
@@ -83,7 +83,7 @@ else ifeq ($(SCALE),quick)
 P_NSAMP := 4
 P_N := 1000
 P_I := 1e-4
-P_EPS := 0.05
+P_EPS := 0.02
 P_CURVE_EVERY := 1e-4
 P_SMOOTH := 2e-3
 P_CKPT_EVERY := 2e-3
@@ -111,7 +111,7 @@ P_SAMPLES := $(shell seq -f 's%02g' 1 $(P_NSAMP))
 P_MAP_SAMPLE := s01
 P_BIG := $(if $(P_BIG_N),big,s01)
 P_FIG7_SAMPLES := $(if $(P_BIG_N),big,$(P_SAMPLES))
-P_DEM := --inertial $(P_I) --threads $(P_THREADS)
+P_DEM := --inertial $(P_I)
 
 # Tools: order-only prerequisites, so relinking a tool does not re-run an ensemble.
 P_T = $(foreach t,$1,$(BIN)/gran-$t)
@@ -148,7 +148,7 @@ $(P_O)/run/$1/curve.txt: $(call p_deps,$(P_O)/samples/$1.gran) | $(call P_T,biax
 	rm -rf $(P_O)/run/$1 && mkdir -p $(P_O)/run/$1/ckpt
 	$$(LAUNCH) $(BIN)/gran-biaxial $$< --until $(P_EPS) --curve $$@ --curve-every $(P_CURVE_EVERY) \
 	    --checkpoint $(P_O)/run/$1/last.ckpt --checkpoint-every $(P_CKPT_EVERY) \
-	    --keep-checkpoints $(P_O)/run/$1/ckpt $(P_DEM) -q
+	    --keep-checkpoints $(P_O)/run/$1/ckpt --threads $(P_THREADS) $(P_DEM) -q
 endef
 $(foreach s,$(P_SAMPLES),$(eval $(call p_sample,$s,$(P_N),$(shell echo $$(( $(P_SEED0) + 10#$(s:s%=%) ))))))
 $(if $(P_BIG_N),$(eval $(call p_sample,big,$(P_BIG_N),$(P_BIG_SEED))))
@@ -174,7 +174,7 @@ $(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_O)/samples/%.info))
 # coarse-grained table, its null-test table, and a map (level $4).
 define p_window
 $(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
-	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_O)/samples/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS)
+	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_O)/samples/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) $(P_DEM)
 $(P_O)/cg/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) $$< -o $$@
@@ -215,16 +215,18 @@ $(P_O)/shear/long.txt: $(call p_deps,$(P_SHEAR_MEANS))
 	@mkdir -p $(@D)
 	cat $(P_IN) > $@.tmp && mv $@.tmp $@
 $(P_O)/div/collapse.txt $(P_O)/div/collapsed.txt &: $(call p_deps,$(P_O)/div/long.txt $(P_O)/stages/cv) | $(call P_T,collapse)
-	$(LAUNCH) $(BIN)/gran-collapse $< --y div --ec $$(cat $(P_O)/stages/cv) \
-	    --collapsed $(P_O)/div/collapsed.txt -o $(P_O)/div/collapse.txt
-$(P_O)/shear/crossover.txt: $(call p_deps,$(P_O)/shear/long.txt) | $(call P_T,crossover)
-	$(BIN)/gran-crossover $< -o $@
+	$(LAUNCH) $(BIN)/gran-collapse $< --y div --ec $$(cat $(P_O)/stages/cv) -q \
+	    --collapsed $(P_O)/div/collapsed.txt > $(P_O)/div/collapse.txt.tmp
+	mv $(P_O)/div/collapse.txt.tmp $(P_O)/div/collapse.txt
+$(P_O)/shear/crossover.txt: $(call p_deps,$(P_SHEAR_MEANS)) pipelines/crossover.sh | $(call P_T,crossover)
+	bash pipelines/crossover.sh $(BIN) shear $(P_SHEAR_MEANS) > $@.tmp && mv $@.tmp $@
 $(P_O)/shear/saturation.txt: $(call p_deps,$(P_O)/shear/crossover.txt) pipelines/saturation.awk
 	awk -f pipelines/saturation.awk $< > $@.tmp && mv $@.tmp $@
 $(P_O)/shear/collapse.txt $(P_O)/shear/collapsed.txt &: $(call p_deps,$(P_O)/shear/long.txt $(P_O)/shear/saturation.txt) | $(call P_T,collapse)
 	$(LAUNCH) $(BIN)/gran-collapse $< --y shear --fit-ec \
 	    --max-eps $$(awk '$$1 == "max_eps" { print $$2 }' $(P_O)/shear/saturation.txt) \
-	    --collapsed $(P_O)/shear/collapsed.txt -o $(P_O)/shear/collapse.txt
+	    --collapsed $(P_O)/shear/collapsed.txt -q > $(P_O)/shear/collapse.txt.tmp
+	mv $(P_O)/shear/collapse.txt.tmp $(P_O)/shear/collapse.txt
 # eps_cs is a stage too (the shear map, the window-size study), set by the fit.
 $(P_O)/stages-cs.stamp: $(call p_deps,$(P_O)/shear/collapse.txt)
 	bash pipelines/stage_cs.sh $(P_O)/stages $<
@@ -252,9 +254,10 @@ $(P_F)/fig2.png $(P_F)/fig2.pdf &: $(call p_deps,$(P_FIG2_IN)) pipelines/fig2.gp
 
 # fig3: one window on the shipped 2 500-grain sample, straight from its start.
 $(P_O)/fig3/disp.txt: $(call p_deps,$(P_FIG3_SAMPLE)) | $(call P_T,biaxial diff)
-	@mkdir -p $(@D) && rm -rf $(P_O)/fig3/snap
+	@rm -rf $(P_O)/fig3/snap && mkdir -p $(P_O)/fig3/snap
 	echo $(P_FIG3_EPS) > $(P_O)/fig3/eps1
 	$(LAUNCH) $(BIN)/gran-biaxial $< --until $$(awk 'BEGIN { print $(P_FIG3_EPS) + 1.02 * $(P_FIG3_W) + 2e-5 }') \
+	    --curve $(P_O)/fig3/snap/curve.txt --curve-every 1 \
 	    --snap-at $(P_FIG3_EPS) --window $(P_FIG3_W) --snap-dir $(P_O)/fig3/snap --inertial $(P_I) -q
 	$(BIN)/gran-diff $(P_O)/fig3/snap/$$(awk '$$NF == "a" { print $$1 }' $(P_O)/fig3/snap/index.txt) \
 	    $(P_O)/fig3/snap/$$(awk '$$NF == "b" { print $$1 }' $(P_O)/fig3/snap/index.txt) -o $@

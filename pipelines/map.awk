@@ -1,7 +1,8 @@
-# A gran-cg map (cx cy L div shear at level K) as boxes for gnuplot's boxxy:
-# columns x y dx dy value (the cell's centre, half widths, the field), the cell
-# found from the centroid columns on the 2^K x 2^K grid of the periodic cell.
+# A gran-cg map (cx cy ... at level K, "# cellsize Wx Wy") as boxes for gnuplot's
+# boxxy: columns x y dx dy value (the cell's centre, half widths, the field). Without
+# a cellsize line the cell is found from cx cy on the 2^K x 2^K grid of the cell.
 # usage: awk -v level=K -v field=div|shear -f map.awk MAP
+/^# cellsize / { cwx = $3; cwy = $4; next }
 /^# cell / { lx = $3; ly = $4; next }
 /^# origin / { x0 = $3; y0 = $4; haveo = 1; next }
 /^#/ { hdr = $0; next }
@@ -19,6 +20,7 @@ NF == 0 { next }
 END {
     if (bad) exit 1
     nc = 2 ^ level
+    if (cwx != "" && lx == "") { lx = cwx * nc; ly = cwy * nc }
     if (lx == "") { lx = (xmax - xmin) * nc / (nc - 1); ly = (ymax - ymin) * nc / (nc - 1) }
     if (!haveo) { x0 = xmin - lx / nc / 2; y0 = ymin - ly / nc / 2 }
     wx = lx / nc; wy = ly / nc

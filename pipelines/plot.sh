@@ -78,10 +78,10 @@ fig3)
            print $c["x"], $c["y"], $c["r"], du, dv }' "$d" > "$dat/grains.dat"
     read -r lx ly < <(awk '$2 == "cell" { print $3, $4; exit }' "$dat/grains.dat")
     read -r x0 y0 < <(awk '$2 == "origin" { print $3, $4; exit }' "$dat/grains.dat")
-    # Arrows scaled so that the 95th percentile is 1.5 D_min long.
+    # Arrows scaled so that the 95th percentile is 2.5 D_min long.
     scale=$(awk '!/^#/ { print sqrt($4 * $4 + $5 * $5) }' "$dat/grains.dat" | sort -g |
-        awk '{ v[NR] = $1 } END { print 1.5 / v[int(0.95 * NR)] }')
-    col "$out/fig3/cg.txt" level W L div shear > "$dat/cg.dat"
+        awk '{ v[NR] = $1 } END { print 2.5 / v[int(0.95 * NR)] }')
+    col "$out/fig3/cg.txt" level W L div shear | sort -g -k3 > "$dat/cg.dat"
     gp fig3.gp "lx=$lx; ly=$ly; x0=$x0; y0=$y0; scale=$scale; eps=$(cat "$out/fig3/eps1"); w=12; h=5.5"
     ;;
 fig4) # LEVEL DIV_DELTAS MEAN... CURVE MAP DMAX
@@ -97,12 +97,13 @@ fig4) # LEVEL DIV_DELTAS MEAN... CURVE MAP DMAX
 fig5) # KIND (div)
     kind=$1
     # Split the collapsed table into one block per eps1 (in file order).
-    col "$out/$kind/collapsed.txt" eps1 delta x y yerr |
+    col "$out/$kind/collapsed.txt" eps1 delta x y yerr used |
         awk 'NR > 1 && $1 != last { printf "\n\n" } { print; last = $1 }' > "$dat/collapsed.dat"
     get() { awk -v p="$1" '$1 == p { print $2 }' "$out/$kind/collapse.txt"; }
     gete() { awk -v p="$1" '$1 == p { print $3 }' "$out/$kind/collapse.txt"; }
     dl=$(awk 'BEGIN { RS = "" } { print $2 }' "$dat/collapsed.dat" | paste -sd' ')
-    gp fig5.gp "kind='$kind'; dl='$dl'; rho=$(get rho); rhoe=$(gete rho); nu=$(get nu); nue=$(gete nu); ec=$(get ec); ece=$(gete ec)"
+    du=$(awk 'BEGIN { RS = "" } { print $6 }' "$dat/collapsed.dat" | paste -sd' ')
+    gp fig5.gp "kind='$kind'; dl='$dl'; du='$du'; rho=$(get rho); rhoe=$(gete rho); nu=$(get nu); nue=$(gete nu); ec=$(get ec); ece=$(gete ec)"
     ;;
 fig6) # LEVEL SHEAR_DELTAS MEAN... COLLAPSE COLLAPSED SATURATION MAP DMAX
     level=$1 deltas=$2; shift 2
@@ -111,13 +112,14 @@ fig6) # LEVEL SHEAR_DELTAS MEAN... COLLAPSE COLLAPSED SATURATION MAP DMAX
     sat=$(awk '$1 == "saturated_from" { print $2 }' "$out/shear/saturation.txt")
     [ "$sat" = none ] && sat=1e9
     awk -v y=shear -v lunit="$(dmax)" -f "$here/norm.awk" "${means[@]}" > "$dat/norm.dat"
-    col "$out/shear/collapsed.txt" eps1 delta x y yerr |
+    col "$out/shear/collapsed.txt" eps1 delta x y yerr used |
         awk 'NR > 1 && $1 != last { printf "\n\n" } { print; last = $1 }' > "$dat/collapsed.dat"
     awk -v level="$level" -v field=shear -f "$here/map.awk" "$map" > "$dat/map.dat"
     get() { awk -v p="$1" -v k="$2" '$1 == p { print $k }' "$out/shear/collapse.txt"; }
     eps=""; for m in "${means[@]}"; do eps="$eps $(col "$m" eps1 | head -1)"; done
     dl=$(awk 'BEGIN { RS = "" } { print $2 }' "$dat/collapsed.dat" | paste -sd' ')
-    gp fig6.gp "dl='$dl'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; rho=$(get rho 2); rhoe=$(get rho 3); nu=$(get nu 2); nue=$(get nu 3); ec=$(get ec 2); ece=$(get ec 3); cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=4.6"
+    du=$(awk 'BEGIN { RS = "" } { print $6 }' "$dat/collapsed.dat" | paste -sd' ')
+    gp fig6.gp "dl='$dl'; du='$du'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; rho=$(get rho 2); rhoe=$(get rho 3); nu=$(get nu 2); nue=$(get nu 3); ec=$(get ec 2); ece=$(get ec 3); cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=4.6"
     ;;
 fig7) # WINDOWS MEAN... DMAX
     windows=$1; shift

@@ -3,9 +3,12 @@
 # latest kept checkpoint at or below the stage's eps1 (exact resume), take the pair
 # (eps1, eps1 + W), and write the triangle table of its displacement gradients.
 # The snapshots are temporary; only the triangle table is kept.
-# usage: window.sh BIN SAMPLE CKPT_DIR STAGE_FILE W OUT.tri THREADS
+# usage: window.sh BIN SAMPLE CKPT_DIR STAGE_FILE W OUT.tri THREADS [DEM OPTION]...
+#   (the DEM options are those of pass 1; they apply when the window starts from
+#   the sample itself, the stage lying before the first checkpoint)
 set -euo pipefail
 bin=$1 sample=$2 ckdir=$3 e=$(cat "$4") w=$5 out=$6 threads=$7
+shift 7
 mkdir -p "$(dirname "$out")"
 tmp=$(mktemp -d "$(dirname "$out")/.window.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -16,15 +19,17 @@ ck=$(awk -v e="$e" '
     END { print best }' "$ckdir/index.txt")
 if [ -n "$ck" ]; then
     case $ck in /*) ;; *) ck=$ckdir/$ck ;; esac
-    start=(--resume "$ck")
+    start=(--resume "$ck")   # the run's physics options come from the checkpoint
+    dem_options=()
 else
     start=("$sample")
+    dem_options=("$@")
 fi
 # Run a little past eps1 + W: snapshot a is the first step with eps1 >= e, b the
 # first with eps1 >= eps1(a) + W.
 until=$(awk -v e="$e" -v w="$w" 'BEGIN { printf "%.9g", e + 1.02 * w + 2e-5 }')
-"$bin/gran-biaxial" "${start[@]}" --until "$until" --snap-at "$e" --window "$w" \
-    --snap-dir "$tmp/snap" --threads "$threads" -q
+"$bin/gran-biaxial" "${start[@]}" --until "$until" --curve "$tmp/curve.txt" --curve-every 1 \
+    --snap-at "$e" --window "$w" --snap-dir "$tmp/snap" --threads "$threads" "${dem_options[@]}" -q
 pair=$(awk '/^#/ { if ($2 == "file") for (i = 2; i <= NF; i++) c[$i] = i - 1; next }
     NF { r[$c["role"]] = $c["file"] } END { if (!("a" in r) || !("b" in r)) exit 1; print r["a"], r["b"] }' \
     "$tmp/snap/index.txt") || { echo "window.sh: $tmp/snap/index.txt: no snapshot pair" >&2; exit 1; }
