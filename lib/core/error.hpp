@@ -27,14 +27,26 @@ struct Failure : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// The run was stopped by a signal (SIGINT, SIGTERM) after saving what it could;
+/// the command-line layer prints the message and exits with 128 + signal.
+struct Interrupted : std::runtime_error {
+    Interrupted(int signal, const std::string& what) : std::runtime_error(what), signal(signal) {}
+    int signal;
+};
+
 /// Display name of an input path ("-" is shown as "<stdin>").
 inline std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
 inline std::string InputError::located() const
 {
     std::string s = display_name(file);
-    if (line > 0) s += ":" + std::to_string(line);
-    return s + ": " + what();
+    if (line > 0) {
+        s += ':';
+        s += std::to_string(line);
+    }
+    s += ": ";
+    s += what();
+    return s;
 }
 
 } // namespace gran
