@@ -90,7 +90,15 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
             r.vert[5] = oy + e2.y;
         }
     }
-    std::sort(rows.begin(), rows.end(), [](const Row& p, const Row& q) {
+    // Sort small keys rather than the rows themselves, then gather.
+    struct Key {
+        std::int64_t i, j, k;
+        double cx, cy;
+        std::size_t row;
+    };
+    std::vector<Key> keys(nt);
+    for (std::size_t t = 0; t < nt; ++t) keys[t] = {rows[t].i, rows[t].j, rows[t].k, rows[t].cx, rows[t].cy, t};
+    std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
         return std::tie(p.i, p.j, p.k, p.cx, p.cy) < std::tie(q.i, q.j, q.k, q.cx, q.cy);
     });
     TriangleField f;
@@ -106,7 +114,7 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
     f.grad.resize(nt);
     if (with_vertices) f.vertices.resize(6 * nt);
     for (std::size_t t = 0; t < nt; ++t) {
-        const Row& r = rows[t];
+        const Row& r = rows[keys[t].row];
         f.i[t] = r.i;
         f.j[t] = r.j;
         f.k[t] = r.k;
