@@ -1,0 +1,459 @@
+#include "scaling/collapse.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlopt.hpp>
+
+#include "core/cli.hpp"
+#include "core/error.hpp"
+
+namespace gran::scaling {
+
+using cli::format_number;
+
+namespace {
+/// What the minimisers see where the overlap safeguard fails.
+constexpr double rejected = 1e30;
+/// Variance factor of the curvature rule (see curvature_errors in collapse.hpp).
+constexpr double curvature_calibration = 1;
+} // namespace
+
+CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) : m_options(options)
+{
+    for (const auto& c : set.curves) {
+        LogCurve lc;
+        lc.eps1 = c.eps1;
+        for (const auto& p : c.points) {
+            lc.lnL.push_back(std::log(p.L));
+            lc.lny.push_back(std::log(p.y));
+            lc.s.push_back(p.yerr / p.y);
+        }
+        if (!lc.lnL.empty()) m_curves.push_back(std::move(lc));
+    }
+}
+
+double CollapseProblem::max_eps1() const
+{
+    double e = -INFINITY;
+    for (const auto& c : m_curves) e = std::max(e, c.eps1);
+    return e;
+}
+
+Quality CollapseProblem::quality(const CollapseParams& p) const
+{
+    const std::size_t nc = m_curves.size();
+    // Per curve: the shift of ln x, and the admitted range [lo, hi) of its points
+    // (x grows with L within a curve, so a window on x is a contiguous range).
+    std::vector<double> shift(nc, 0);
+    std::vector<std::size_t> lo(nc, 0), hi(nc, 0);
+    std::vector<std::vector<double>> X(nc), Y(nc);
+    const double ln_xmin = m_options.x_min > 0 ? std::log(m_options.x_min) : -INFINITY;
+    const double ln_xmax = std::log(m_options.x_max);
+    Quality q;
+    for (std::size_t i = 0; i < nc; ++i) {
+        const auto& c = m_curves[i];
+        const double delta = (p.ec - c.eps1) / p.ec;
+        if (!(delta > 0) || delta < m_options.min_delta) continue;
+        shift[i] = p.nu * std::log(delta);
+        const std::size_t n = c.lnL.size();
+        X[i].resize(n);
+        Y[i].resize(n);
+        for (std::size_t j = 0; j < n; ++j) {
+            X[i][j] = c.lnL[j] + shift[i];
+            Y[i][j] = c.lny[j] + p.rho * c.lnL[j];
+        }
+        lo[i] = std::lower_bound(X[i].begin(), X[i].end(), ln_xmin) - X[i].begin();
+        hi[i] = std::upper_bound(X[i].begin(), X[i].end(), ln_xmax) - X[i].begin();
+        if (hi[i] > lo[i]) {
+            q.admitted += hi[i] - lo[i];
+            ++q.curves;
+        }
+    }
+    double sum = 0;
+    bool every_curve_compared = true;
+    for (std::size_t i = 0; i < nc; ++i) {
+        std::size_t compared = 0;
+        for (std::size_t j = lo[i]; j < hi[i]; ++j) {
+            const double x0 = X[i][j];
+            // Weighted straight line through the bracketing points of the other curves,
+            // in u = X - x0 so that its value at x0 is the intercept.
+            double W = 0, Wu = 0, Wuu = 0, Wy = 0, Wuy = 0;
+            for (std::size_t k = 0; k < nc; ++k) {
+                if (k == i || hi[k] < lo[k] + 2) continue;
+                const auto first = X[k].begin() + lo[k], last = X[k].begin() + hi[k];
+                std::size_t m = std::upper_bound(first, last, x0) - X[k].begin();
+                if (m == lo[k]) continue;           // x0 left of the curve
+                if (m == hi[k]) {                   // right of it, or on its last point
+                    if (X[k][hi[k] - 1] != x0) continue;
+                    m = hi[k] - 1;
+                }
+                for (std::size_t t = m - 1; t <= m; ++t) {
+                    const double u = X[k][t] - x0, w = 1 / (m_curves[k].s[t] * m_curves[k].s[t]);
+                    W += w;
+                    Wu += w * u;
+                    Wuu += w * u * u;
+                    Wy += w * Y[k][t];
+                    Wuy += w * u * Y[k][t];
+                }
+            }
+            const double D = W * Wuu - Wu * Wu;
+            if (W == 0 || !(D > 0)) continue;
+            const double y_fit = (Wuu * Wy - Wu * Wuy) / D;
+            const double v_fit = Wuu / D;
+            const double s = m_curves[i].s[j];
+            const double r = Y[i][j] - y_fit;
+            sum += r * r / (s * s + v_fit);
+            ++compared;
+        }
+        if (hi[i] > lo[i] && compared == 0) every_curve_compared = false;
+        q.npoints += compared;
+    }
+    q.ok = q.curves >= 2 && q.npoints > 0 && every_curve_compared &&
+           static_cast<double>(q.npoints) >= m_options.min_overlap * static_cast<double>(q.admitted);
+    q.S = q.npoints ? sum / static_cast<double>(q.npoints) : INFINITY;
+    return q;
+}
+
+void resolve_ec_range(const CollapseProblem& problem, FitSettings& s)
+{
+    const double emax = problem.max_eps1();
+    if (!s.fit_ec) {
+        if (!(s.ec > emax))
+            throw Failure("ec " + format_number(s.ec) + " is not above the largest eps1 in the fit (" +
+                          format_number(emax) + "); leave such curves out with --max-eps or --exclude-eps");
+        return;
+    }
+    const double floor = emax + 1e-9 * std::max(std::abs(emax), 1e-12);
+    if (s.ec_min == 0) s.ec_min = floor;
+    if (s.ec_max == 0) {
+        if (!(emax > 0)) throw Failure("cannot choose an ec range when every eps1 is <= 0; give --ec-min and --ec-max");
+        s.ec_max = 2 * emax;
+    }
+    if (s.ec_min < floor)
+        throw Failure("--ec-min " + format_number(s.ec_min) + " is not above the largest eps1 in the fit (" +
+                      format_number(emax) + ")");
+    if (!(s.ec_max > s.ec_min))
+        throw Failure("the ec range is empty (" + format_number(s.ec_min) + " to " + format_number(s.ec_max) + ")");
+}
+
+namespace {
+
+std::vector<double> to_vector(const CollapseParams& p, bool fit_ec)
+{
+    if (fit_ec) return {p.rho, p.nu, p.ec};
+    return {p.rho, p.nu};
+}
+
+CollapseParams from_vector(const std::vector<double>& x, const FitSettings& s)
+{
+    return {x[0], x[1], s.fit_ec ? x[2] : s.ec};
+}
+
+struct Objective {
+    const CollapseProblem* problem;
+    const FitSettings* settings;
+};
+
+double objective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data)
+{
+    const auto* o = static_cast<const Objective*>(data);
+    Quality q = o->problem->quality(from_vector(x, *o->settings));
+    return q.ok ? q.S : rejected;
+}
+
+/// Solve A x = b for a symmetric positive definite n x n A (row-major) by Cholesky;
+/// false unless A is finite and positive definite.
+bool solve_positive_definite(const std::vector<double>& A, const std::vector<double>& b, int n,
+                             std::vector<double>& x)
+{
+    std::vector<double> L(n * n, 0);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j <= i; ++j) {
+            double sum = A[i * n + j];
+            for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
+            if (!std::isfinite(sum)) return false;
+            if (i == j) {
+                if (!(sum > 1e-300)) return false;
+                L[i * n + i] = std::sqrt(sum);
+            } else {
+                L[i * n + j] = sum / L[j * n + j];
+            }
+        }
+    std::vector<double> z(n);
+    for (int i = 0; i < n; ++i) {
+        double sum = b[i];
+        for (int k = 0; k < i; ++k) sum -= L[i * n + k] * z[k];
+        z[i] = sum / L[i * n + i];
+    }
+    x.assign(n, 0);
+    for (int i = n - 1; i >= 0; --i) {
+        double sum = z[i];
+        for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * x[k];
+        x[i] = sum / L[i * n + i];
+    }
+    return true;
+}
+
+/// Inverse of a symmetric positive definite n x n matrix; false when it is not.
+bool invert_positive_definite(const std::vector<double>& A, int n, std::vector<double>& inv)
+{
+    inv.assign(n * n, 0);
+    std::vector<double> e(n), col;
+    for (int c = 0; c < n; ++c) {
+        std::fill(e.begin(), e.end(), 0.0);
+        e[c] = 1;
+        if (!solve_positive_definite(A, e, n, col)) return false;
+        for (int r = 0; r < n; ++r) inv[r * n + c] = col[r];
+    }
+    return true;
+}
+
+double grid_value(double lo, double hi, int n, int k)
+{
+    return n <= 1 ? (lo + hi) / 2 : lo + (hi - lo) * k / (n - 1);
+}
+
+/// ec grid: denser near the data, where Delta changes fastest.
+double ec_grid_value(const FitSettings& s, int k)
+{
+    const double t = (k + 0.5) / s.grid_ec;
+    return s.ec_min + (s.ec_max - s.ec_min) * t * t;
+}
+
+} // namespace
+
+CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings& s, const CollapseParams& start,
+                               Quality* quality)
+{
+    const unsigned dim = s.fit_ec ? 3 : 2;
+    nlopt::opt opt(nlopt::LN_SBPLX, dim);
+    std::vector<double> lower{s.rho_min, s.nu_min}, upper{s.rho_max, s.nu_max};
+    std::vector<double> step{(s.rho_max - s.rho_min) / std::max(s.grid_rho - 1, 1),
+                             (s.nu_max - s.nu_min) / std::max(s.grid_nu - 1, 1)};
+    if (s.fit_ec) {
+        lower.push_back(s.ec_min);
+        upper.push_back(s.ec_max);
+        step.push_back((s.ec_max - s.ec_min) / std::max(s.grid_ec, 1));
+    }
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    Objective o{&problem, &s};
+    opt.set_min_objective(objective, &o);
+    opt.set_xtol_rel(1e-9);
+    opt.set_ftol_abs(1e-12);
+    opt.set_maxeval(3000);
+    std::vector<double> x = to_vector(start, s.fit_ec);
+    for (unsigned d = 0; d < dim; ++d) {
+        x[d] = std::clamp(x[d], lower[d], upper[d]);
+        // Subplex needs a first step that stays inside the box.
+        step[d] = std::min(step[d] / 2, std::max(upper[d] - x[d], x[d] - lower[d]));
+    }
+    opt.set_initial_step(step);
+    double f = 0;
+    try {
+        opt.optimize(x, f);
+    } catch (const nlopt::roundoff_limited&) {
+        // The best point so far is in x: good enough at round-off level.
+    } catch (const std::runtime_error& e) {
+        throw Failure(std::string("local minimiser failed: ") + e.what());
+    }
+    CollapseParams p = from_vector(x, s);
+    Quality q = problem.quality(p);
+    Quality q0 = problem.quality(start);
+    if (!(q.ok && (!q0.ok || q.S <= q0.S))) { // never return worse than the start
+        p = start;
+        q = q0;
+    }
+    if (quality) *quality = q;
+    return p;
+}
+
+FitResult fit_collapse(const CollapseProblem& problem, FitSettings s)
+{
+    if (problem.curve_count() < 2)
+        throw Failure("a collapse needs at least two curves (got " + std::to_string(problem.curve_count()) + ")");
+    resolve_ec_range(problem, s);
+    const int ne = s.fit_ec ? s.grid_ec : 1;
+    const long total = static_cast<long>(s.grid_rho) * s.grid_nu * ne;
+    std::vector<double> values(total);
+#pragma omp parallel for schedule(dynamic, 16) num_threads(std::max(s.threads, 1))
+    for (long g = 0; g < total; ++g) {
+        const int a = static_cast<int>(g % s.grid_rho), b = static_cast<int>((g / s.grid_rho) % s.grid_nu),
+                  e = static_cast<int>(g / (static_cast<long>(s.grid_rho) * s.grid_nu));
+        CollapseParams p{grid_value(s.rho_min, s.rho_max, s.grid_rho, a),
+                         grid_value(s.nu_min, s.nu_max, s.grid_nu, b), s.fit_ec ? ec_grid_value(s, e) : s.ec};
+        Quality q = problem.quality(p);
+        values[g] = q.ok ? q.S : rejected;
+    }
+    std::vector<long> order(total);
+    for (long g = 0; g < total; ++g) order[g] = g;
+    const long keep = std::min<long>(std::max(s.starts, 1), total);
+    std::partial_sort(order.begin(), order.begin() + keep, order.end(),
+                      [&](long a, long b) { return values[a] != values[b] ? values[a] < values[b] : a < b; });
+    if (!(values[order[0]] < rejected))
+        throw Failure("no parameter values in the search box make the curves overlap (fewer than " +
+                      format_number(100 * problem.options().min_overlap) +
+                      "% of the points compared); check the curves, the x window and --min-delta");
+    FitResult best;
+    for (long r = 0; r < keep && values[order[r]] < rejected; ++r) {
+        const long g = order[r];
+        const int a = static_cast<int>(g % s.grid_rho), b = static_cast<int>((g / s.grid_rho) % s.grid_nu),
+                  e = static_cast<int>(g / (static_cast<long>(s.grid_rho) * s.grid_nu));
+        CollapseParams start{grid_value(s.rho_min, s.rho_max, s.grid_rho, a),
+                             grid_value(s.nu_min, s.nu_max, s.grid_nu, b), s.fit_ec ? ec_grid_value(s, e) : s.ec};
+        Quality q;
+        CollapseParams p = refine_collapse(problem, s, start, &q);
+        if (q.ok && q.S < best.q.S) {
+            best.p = p;
+            best.q = q;
+        }
+    }
+    curvature_errors(problem, s, best);
+    return best;
+}
+
+void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitResult& fit)
+{
+    const int dim = s.fit_ec ? 3 : 2;
+    const std::vector<double> x0 = to_vector(fit.p, s.fit_ec);
+    const double N = static_cast<double>(fit.q.npoints);
+    const double S0 = fit.q.S;
+    const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
+    // chi2 relative to the minimum; a point that fails the safeguard counts as very far.
+    auto chi2 = [&](const std::vector<double>& x) {
+        Quality q = problem.quality(from_vector(x, s));
+        return q.ok ? N * (q.S - S0) : INFINITY;
+    };
+    // S jumps where a bracketing pair changes (the line through the other curves' points
+    // is a least-squares fit, not an interpolation), so derivatives at the minimum itself
+    // mean little. Instead: per parameter, the step h where chi2 rises by about
+    // `reach` on average over both sides, then a least-squares quadratic through chi2 on
+    // a grid of offsets {-1, -1/2, 0, 1/2, 1} h in every direction; its Hessian is H.
+    const double reach = 4;
+    double h[3] = {0, 0, 0};
+    for (int d = 0; d < dim; ++d) {
+        const double room = std::min(x0[d] - lower[d], upper[d] - x0[d]);
+        double step = std::max(1e-6 * std::abs(x0[d]), 1e-9);
+        if (room > 0) step = std::min(step, room / 2);
+        for (int it = 0; it < 80; ++it) {
+            std::vector<double> xp = x0, xm = x0;
+            xp[d] += step;
+            xm[d] -= step;
+            const double rise = (chi2(xp) + chi2(xm)) / 2;
+            if (rise >= reach || (room > 0 && 1.5 * step > room)) break;
+            step *= 1.5;
+        }
+        if (room > 0) step = std::min(step, room);
+        h[d] = step;
+    }
+    // Quadratic model in t = offset / h: c + sum g_a t_a + 1/2 sum_ab A_ab t_a t_b.
+    const int nq = 1 + dim + dim * (dim + 1) / 2;
+    std::vector<double> AtA(nq * nq, 0), Atb(nq, 0), basis(nq);
+    const double grid[5] = {-1, -0.5, 0, 0.5, 1};
+    int count = 1;
+    for (int d = 0; d < dim; ++d) count *= 5;
+    int used = 0;
+    for (int g = 0; g < count; ++g) {
+        double t[3] = {0, 0, 0};
+        for (int d = 0, r = g; d < dim; ++d, r /= 5) t[d] = grid[r % 5];
+        std::vector<double> x = x0;
+        for (int d = 0; d < dim; ++d) x[d] += t[d] * h[d];
+        const double f = chi2(x);
+        if (!std::isfinite(f)) continue;
+        int k = 0;
+        basis[k++] = 1;
+        for (int a = 0; a < dim; ++a) basis[k++] = t[a];
+        for (int a = 0; a < dim; ++a)
+            for (int b = 0; b <= a; ++b) basis[k++] = a == b ? t[a] * t[a] / 2 : t[a] * t[b];
+        for (int i = 0; i < nq; ++i) {
+            Atb[i] += basis[i] * f;
+            for (int j = 0; j < nq; ++j) AtA[i * nq + j] += basis[i] * basis[j];
+        }
+        ++used;
+    }
+    std::vector<double> coef;
+    bool solved = used >= 2 * nq && solve_positive_definite(AtA, Atb, nq, coef);
+    std::vector<double> H(dim * dim, 0);
+    if (solved) {
+        int k = 1 + dim;
+        for (int a = 0; a < dim; ++a)
+            for (int b = 0; b <= a; ++b) {
+                // Back from t to parameter units.
+                H[a * dim + b] = H[b * dim + a] = coef[k++] / (h[a] * h[b]);
+            }
+    }
+    const double scale = std::max(1.0, S0);
+    std::vector<double> err(dim), inv;
+    fit.hessian = solved && invert_positive_definite(H, dim, inv);
+    for (int d = 0; d < dim; ++d) {
+        if (fit.hessian)
+            err[d] = std::sqrt(curvature_calibration * 2 * scale * inv[d * dim + d]);
+        else // no usable curvature: the step that raised chi2 by `reach` (a 2-sigma-like width)
+            err[d] = h[d] / 2 * std::sqrt(curvature_calibration * scale);
+    }
+    fit.err = {err[0], err[1], s.fit_ec ? err[2] : 0.0};
+}
+
+std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::vector<Curve>& excluded,
+                                             const CollapseParams& p, const CollapseOptions& options)
+{
+    std::vector<CollapsedPoint> out;
+    auto add = [&](const Curve& c, bool in_fit) {
+        const double delta = (p.ec - c.eps1) / p.ec;
+        if (!(delta > 0)) return;
+        const bool curve_used = in_fit && delta >= options.min_delta;
+        for (const auto& pt : c.points) {
+            const double x = pt.L * std::pow(delta, p.nu), f = std::pow(pt.L, p.rho);
+            const bool used = curve_used && x >= options.x_min && x <= options.x_max;
+            out.push_back({c.eps1, delta, x, pt.y * f, pt.yerr * f, used});
+        }
+    };
+    for (const auto& c : fitted.curves) add(c, true);
+    for (const auto& c : excluded) add(c, false);
+    std::stable_sort(out.begin(), out.end(), [](const CollapsedPoint& a, const CollapsedPoint& b) {
+        return a.eps1 != b.eps1 ? a.eps1 < b.eps1 : a.x < b.x;
+    });
+    return out;
+}
+
+} // namespace gran::scaling
+
+#include "io/numbers.hpp"
+#include "io/table.hpp"
+
+namespace gran::scaling {
+
+void write_collapse_report(std::ostream& out, const FitResult& fit, bool fit_ec,
+                           const std::vector<std::pair<std::string, std::string>>& meta)
+{
+    std::string text;
+    for (const auto& [k, v] : meta) text += "# " + k + " " + v + "\n";
+    text += "# param value err\n";
+    auto row = [&](const char* name, double value, double err) {
+        if (!std::isfinite(value) || !std::isfinite(err))
+            throw Failure(std::string("the ") + name + " estimate is not finite");
+        text += name;
+        text += ' ';
+        io::append_number(text, value);
+        text += ' ';
+        io::append_number(text, err);
+        text += '\n';
+    };
+    const double N = static_cast<double>(fit.q.npoints);
+    row("rho", fit.p.rho, fit.err.rho);
+    row("nu", fit.p.nu, fit.err.nu);
+    row("ec", fit.p.ec, fit_ec ? fit.err.ec : 0.0);
+    row("quality", fit.q.S, std::sqrt(2 / N));
+    row("npoints", N, 0);
+    row("ncurves", static_cast<double>(fit.q.curves), 0);
+    out << text;
+}
+
+void write_collapsed(std::ostream& out, const std::vector<CollapsedPoint>& points)
+{
+    io::TableWriter w(out, {"eps1", "delta", "x", "y", "yerr", "used"});
+    for (const auto& p : points) w.row({p.eps1, p.delta, p.x, p.y, p.yerr, p.used ? 1.0 : 0.0});
+    w.finish();
+}
+
+} // namespace gran::scaling

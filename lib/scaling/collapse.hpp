@@ -1,0 +1,131 @@
+// Data collapse of curves <X>(L, eps1) ~ L^-rho H(L/L*), L* ~ Delta^-nu,
+// Delta = (ec - eps1)/ec: the Houdayer–Hartmann quality of a collapse, and its
+// minimisation over (rho, nu) or (rho, nu, ec) with uncertainties.
+#pragma once
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "scaling/curves.hpp"
+
+namespace gran::scaling {
+
+struct CollapseParams {
+    double rho = 0, nu = 1, ec = 1;
+};
+
+/// What enters the quality, besides the curves themselves.
+struct CollapseOptions {
+    double min_delta = 0;   ///< curves with Delta < min_delta are left out
+    double x_min = 0;       ///< points with x = L Delta^nu outside [x_min, x_max] are left out
+    double x_max = std::numeric_limits<double>::infinity();
+    double min_overlap = 0.5; ///< fraction of the admitted points that must be compared
+};
+
+/// The quality S and what it was computed from.
+struct Quality {
+    double S = std::numeric_limits<double>::infinity();
+    std::size_t npoints = 0;   ///< points compared (terms in S)
+    std::size_t admitted = 0;  ///< points that passed min_delta and the x window
+    std::size_t curves = 0;    ///< curves with admitted points
+    bool ok = false;           ///< the minimum-overlap safeguard holds
+};
+
+/// The curves of one collapse, prepared in log space. Points must have y > 0 and
+/// yerr > 0 (see require_positive_values).
+class CollapseProblem {
+public:
+    CollapseProblem(const CurveSet& set, CollapseOptions options);
+
+    /// Houdayer–Hartmann quality in log space, with X = ln(L Delta^nu), Y = ln(y L^rho)
+    /// and dY = yerr / y: for every admitted point (i, j), the two points of every other
+    /// curve that bracket X_ij are fitted by a weighted straight line (weights 1/dY^2),
+    /// giving Y_fit and its variance V at X_ij; then
+    ///     S = (1/N) sum (Y_ij - Y_fit)^2 / (dY_ij^2 + V)
+    /// over the N points that have at least one bracketing curve. The safeguard (ok)
+    /// requires at least two curves, N >= min_overlap * admitted, and every admitted
+    /// curve to have a compared point, so curves cannot win by sliding apart.
+    /// Curves are taken in eps1 order and points in L order: the result does not depend
+    /// on the order of the input rows. Thread-safe.
+    Quality quality(const CollapseParams& p) const;
+
+    /// The largest eps1 of the curves.
+    double max_eps1() const;
+    std::size_t curve_count() const { return m_curves.size(); }
+    const CollapseOptions& options() const { return m_options; }
+
+private:
+    struct LogCurve {
+        double eps1;
+        std::vector<double> lnL, lny, s;
+    };
+    std::vector<LogCurve> m_curves;
+    CollapseOptions m_options;
+};
+
+/// Where and how finely to search.
+struct FitSettings {
+    bool fit_ec = false;
+    double ec = 0;                      ///< the fixed ec when !fit_ec
+    double ec_min = 0, ec_max = 0;      ///< the ec range when fit_ec (0: defaults)
+    double rho_min = -1, rho_max = 3;
+    double nu_min = 0.05, nu_max = 5;
+    int grid_rho = 41, grid_nu = 41, grid_ec = 16;
+    int starts = 5;                     ///< best grid points refined locally
+    int threads = 1;
+};
+
+struct FitResult {
+    CollapseParams p, err;
+    Quality q;
+    bool hessian = true;   ///< false when the curvature matrix was not positive definite
+};
+
+/// The default ec range when fitting it: (largest eps1, 2 * largest eps1], or the
+/// bounds given in settings. Throws Failure when ec cannot lie above the data.
+void resolve_ec_range(const CollapseProblem& problem, FitSettings& settings);
+
+/// Grid search over the parameter box, then local refinement (NLopt Subplex) from the
+/// best grid points. Throws Failure when no parameter values pass the overlap
+/// safeguard, or when a fixed ec is not above every eps1.
+FitResult fit_collapse(const CollapseProblem& problem, FitSettings settings);
+
+/// Local refinement only, from start (used by the bootstrap).
+CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings& settings,
+                               const CollapseParams& start, Quality* quality = nullptr);
+
+/// Curvature errors at a minimum p: with chi2(p) = N S(p) (N the points compared at p),
+/// the covariance is 2 H^-1 max(1, S_min), H the finite-difference Hessian of chi2
+/// (steps chosen so that chi2 rises by about one). The factor max(1, S_min) inflates
+/// the errors of an imperfect collapse. Falls back to the diagonal of H when H is not
+/// positive definite (and sets hessian = false).
+void curvature_errors(const CollapseProblem& problem, const FitSettings& settings, FitResult& fit);
+
+/// The points of a collapse for plotting: eps1 delta x y yerr used, one row per point
+/// of every curve with Delta > 0.
+struct CollapsedPoint {
+    double eps1, delta, x, y, yerr;
+    bool used;
+};
+std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::vector<Curve>& excluded,
+                                             const CollapseParams& p, const CollapseOptions& options);
+
+} // namespace gran::scaling
+
+#include <ostream>
+#include <utility>
+
+namespace gran::scaling {
+
+/// The contract's result table, as text: metadata lines, then "# param value err",
+/// then the rows rho, nu, ec, quality, npoints, ncurves (a word, then two numbers).
+/// ec has err 0 when it was fixed; quality's err is sqrt(2/N), the scatter of S
+/// expected for a collapse consistent with the error bars.
+void write_collapse_report(std::ostream& out, const FitResult& fit, bool fit_ec,
+                           const std::vector<std::pair<std::string, std::string>>& meta);
+
+/// "eps1 delta x y yerr used" table of collapsed_points.
+void write_collapsed(std::ostream& out, const std::vector<CollapsedPoint>& points);
+
+} // namespace gran::scaling

@@ -1,0 +1,30 @@
+// Planted families of curves for tests and demonstrations: y(L, eps1) = L^-rho H(L Delta^nu),
+// Delta = (ec - eps1)/ec, on scales L0 r^k, optionally with log-normal noise.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/random.hpp"
+#include "scaling/curves.hpp"
+
+namespace gran::scaling {
+
+struct SyntheticFamily {
+    double rho = 0.5, nu = 1.5, ec = 0.05;
+    std::vector<double> eps1{0.01, 0.02, 0.03, 0.035, 0.04};
+    double L0 = 1, ratio = 2;
+    int levels = 10;
+    std::function<double(double)> H = [](double x) { return 1 + x; };
+    double rel_err = 0.02;   ///< standard error of ln y given to every point
+};
+
+/// A standard normal deviate (Box–Muller on Random's uniform, platform independent).
+double normal(Random& random);
+
+/// The planted curves; with noise, ln y is drawn from N(ln y_true, rel_err^2) and the
+/// error given is rel_err * y (so ln y has standard error rel_err). The first point of
+/// each curve is its mesh row.
+CurveSet make_family(const SyntheticFamily& f, Random* noise = nullptr);
+
+} // namespace gran::scaling

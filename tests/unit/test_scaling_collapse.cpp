@@ -1,0 +1,179 @@
+// Tests of the collapse quality and its fit on planted families (scaling/collapse).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/random.hpp"
+#include "scaling/collapse.hpp"
+#include "scaling/synthetic.hpp"
+
+using namespace gran::scaling;
+
+namespace {
+
+struct Shape {
+    std::string name;
+    std::function<double(double)> H;
+};
+
+/// Master curves with different shapes (all with curvature in log-log, so that
+/// rho and nu are identifiable).
+std::vector<Shape> shapes(double rho)
+{
+    return {
+        {"smooth crossover to a plateau", [rho](double x) { return std::pow(1 + std::pow(x, 2 * rho), 0.5); }},
+        {"sharp crossover to a plateau", [rho](double x) { return std::pow(1 + std::pow(x, 4 * rho), 0.25); }},
+        {"bump", [](double x) { return 1 + 0.8 * std::exp(-0.5 * std::log(x) * std::log(x)); }},
+        {"linear growth", [](double x) { return 1 + x; }},
+    };
+}
+
+SyntheticFamily family(double rho, double nu, double ec, std::function<double(double)> H)
+{
+    SyntheticFamily f;
+    f.rho = rho;
+    f.nu = nu;
+    f.ec = ec;
+    f.eps1 = {0.2 * ec, 0.4 * ec, 0.55 * ec, 0.7 * ec, 0.8 * ec};
+    f.L0 = 0.05;
+    f.levels = 12;
+    f.H = std::move(H);
+    f.rel_err = 0.01;
+    return f;
+}
+
+} // namespace
+
+TEST_CASE("the quality of two small curves matches a hand computation", "[scaling][collapse]")
+{
+    // With rho = 0 and nu = 0, X = ln L and Y = ln y. Curve A: X = 0, 1, 2, Y = 0;
+    // curve B: X = 0.5, 1.5, Y = 0.1, 0.3; every dY = 0.1. Three points are bracketed:
+    // A at X = 1 against B's line (Y_fit 0.2, variance 0.005): 0.04 / 0.015;
+    // B at X = 0.5 and 1.5 against A's line (0, variance 0.005): 0.01 / 0.015 and 0.09 / 0.015.
+    CurveSet set;
+    Curve a{0.01, {}}, b{0.02, {}};
+    for (double X : {0.0, 1.0, 2.0}) a.points.push_back({std::exp(X), 1.0, 0.1});
+    b.points.push_back({std::exp(0.5), std::exp(0.1), 0.1 * std::exp(0.1)});
+    b.points.push_back({std::exp(1.5), std::exp(0.3), 0.1 * std::exp(0.3)});
+    set.curves = {a, b};
+    CollapseProblem problem(set, {});
+    Quality q = problem.quality({0, 0, 1});
+    REQUIRE(q.ok);
+    CHECK(q.npoints == 3);
+    CHECK(q.admitted == 5);
+    CHECK(q.S == Approx((0.04 + 0.01 + 0.09) / 0.015 / 3).epsilon(1e-12));
+}
+
+TEST_CASE("the quality vanishes at the planted exponents when the master curve is straight in log-log",
+          "[scaling][collapse]")
+{
+    // Linear interpolation is exact for H(x) = x^0.7, so S is round-off at the truth
+    // (a curved H leaves an interpolation error of the order of its curvature).
+    auto f = family(0.5, 1.5, 0.05, [](double x) { return std::pow(x, 0.7); });
+    CurveSet set = make_family(f);
+    CollapseProblem problem(set, {});
+    Quality q = problem.quality({0.5, 1.5, 0.05});
+    REQUIRE(q.ok);
+    CHECK(q.S < 1e-20);
+    CHECK(q.npoints > set.point_count() / 2);
+    CHECK(problem.quality({0.5, 1.6, 0.05}).S > 1);
+}
+
+TEST_CASE("the overlap safeguard rejects curves slid apart", "[scaling][collapse]")
+{
+    auto f = family(0.5, 1.5, 0.05, shapes(0.5)[0].H);
+    CurveSet set = make_family(f);
+    CollapseProblem problem(set, {});
+    CHECK(problem.quality({0.5, 1.5, 0.05}).ok);
+    // nu = 40 shifts the curves by 40 ln(Delta) apart: no point is bracketed any more.
+    Quality q = problem.quality({0.5, 40, 0.05});
+    CHECK_FALSE(q.ok);
+    CHECK(q.npoints < q.admitted / 2);
+}
+
+TEST_CASE("rho and nu of noiseless planted families are recovered within 0.02", "[scaling][collapse]")
+{
+    for (double rho : {0.3, 0.8})
+        for (double nu : {0.7, 2.0})
+            for (const auto& shape : shapes(rho)) {
+                INFO(shape.name << ", rho " << rho << ", nu " << nu);
+                CurveSet set = make_family(family(rho, nu, 0.05, shape.H));
+                CollapseProblem problem(set, {});
+                FitSettings s;
+                s.ec = 0.05;
+                FitResult r = fit_collapse(problem, s);
+                CHECK(std::abs(r.p.rho - rho) < 0.02);
+                CHECK(std::abs(r.p.nu - nu) < 0.02);
+                CHECK(r.q.S < 3); // the interpolation error of a curved H on a factor-2 grid
+            }
+}
+
+TEST_CASE("ec is recovered within a few percent with fit_ec", "[scaling][collapse]")
+{
+    for (const auto& shape : shapes(0.5)) {
+        INFO(shape.name);
+        CurveSet set = make_family(family(0.5, 1.2, 0.05, shape.H));
+        CollapseProblem problem(set, {});
+        FitSettings s;
+        s.fit_ec = true;
+        FitResult r = fit_collapse(problem, s);
+        CHECK(std::abs(r.p.ec - 0.05) < 0.03 * 0.05);
+        CHECK(std::abs(r.p.rho - 0.5) < 0.02);
+        CHECK(std::abs(r.p.nu - 1.2) < 0.02 * 1.2 + 0.02);
+    }
+}
+
+namespace {
+
+/// Fraction of seeds whose true value lies within k reported standard errors, k = 1, 2, 3.
+struct Coverage {
+    int n = 0, in[3][3] = {};
+    void add(const double truth[3], const double est[3], const double err[3], int dims)
+    {
+        ++n;
+        for (int d = 0; d < dims; ++d)
+            for (int k = 1; k <= 3; ++k) in[d][k - 1] += std::abs(est[d] - truth[d]) <= k * err[d];
+    }
+    double fraction(int d, int k) const { return static_cast<double>(in[d][k - 1]) / n; }
+};
+
+Coverage coverage_study(const Shape& shape, bool fit_ec, int seeds, double rel_err)
+{
+    Coverage c;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        auto f = family(0.5, 1.2, 0.05, shape.H);
+        f.rel_err = rel_err;
+        gran::Random random(seed);
+        CurveSet set = make_family(f, &random);
+        CollapseProblem problem(set, {});
+        FitSettings s;
+        s.fit_ec = fit_ec;
+        s.ec = 0.05;
+        FitResult r = fit_collapse(problem, s);
+        const double truth[3] = {0.5, 1.2, 0.05}, est[3] = {r.p.rho, r.p.nu, r.p.ec},
+                     err[3] = {r.err.rho, r.err.nu, r.err.ec};
+        c.add(truth, est, err, fit_ec ? 3 : 2);
+    }
+    return c;
+}
+
+} // namespace
+
+TEST_CASE("with noise, the planted exponents lie inside three reported standard errors nearly always",
+          "[scaling][collapse]")
+{
+    for (const auto& shape : shapes(0.5)) {
+        Coverage c = coverage_study(shape, false, 40, 0.03);
+        for (int d = 0; d < 2; ++d) {
+            INFO(shape.name << ", parameter " << d << ": 1 sigma " << c.fraction(d, 1) << ", 2 sigma "
+                            << c.fraction(d, 2) << ", 3 sigma " << c.fraction(d, 3));
+            CHECK(c.fraction(d, 3) >= 0.95);
+            CHECK(c.fraction(d, 1) >= 0.5);
+            CHECK(c.fraction(d, 1) <= 0.95); // errors not so wide that they say nothing
+            WARN(shape.name << " d" << d << " " << c.fraction(d, 1) << " " << c.fraction(d, 2) << " " << c.fraction(d, 3));
+        }
+    }
+}

@@ -1,0 +1,103 @@
+// gran-collapse: exponents rho, nu (and ec) of the data collapse of curves at several eps1.
+#include "core/cli.hpp"
+#include "io/output.hpp"
+#include "io/table.hpp"
+#include "scaling/bootstrap.hpp"
+#include "scaling/collapse.hpp"
+
+int main(int argc, char** argv)
+{
+    gran::cli::Tool tool("gran-collapse", "[OPTION]... [LONGTABLE]",
+        "Find the exponents of the collapse <X>(L, eps1) = L^-rho H(L Delta^nu), Delta = (ec - eps1)/ec,\n"
+        "of the curves in LONGTABLE (gran-mean outputs tagged with eps1, joined with cat;\n"
+        "- or nothing for standard input). Each curve is divided by its own mesh-scale value\n"
+        "(the row with W = 0, else the smallest L) unless --normalize none. The quality is the\n"
+        "Houdayer-Hartmann measure S on ln x = ln(L Delta^nu), ln y = ln(<X> L^rho), with a\n"
+        "minimum-overlap safeguard; S is minimised over a grid, then locally (NLopt Subplex).\n"
+        "Errors: with --bootstrap N --samples FILE, the standard deviation of N refits of\n"
+        "resampled samples; otherwise 2 max(1, S) H^-1, H the Hessian of N S at the minimum.");
+    std::string input = "-", y, exclude, normalize = "mesh", collapsed, samples;
+    std::optional<double> ec;
+    bool fit_ec = false;
+    double ec_min = 0, ec_max = 0, max_eps = 1e300;
+    gran::scaling::CollapseOptions options;
+    gran::scaling::FitSettings settings;
+    int bootstrap = 0, grid = 41;
+    std::uint64_t seed = 1;
+    tool.option("y", y, "COLUMN", "the value column (default: the only column X with an X_err)");
+    tool.option("ec", ec, "EPS", "the critical strain, fixed");
+    tool.flag("fit-ec", fit_ec, "fit ec too (searched above the largest eps1 in the fit)");
+    tool.option("ec-min", ec_min, "A", "lower bound of ec with --fit-ec [largest eps1]", false);
+    tool.option("ec-max", ec_max, "B", "upper bound of ec with --fit-ec [2 x largest eps1]", false);
+    tool.option("min-delta", options.min_delta, "D", "leave out curves with Delta < D");
+    tool.option("x-min", options.x_min, "X", "leave out points with L Delta^nu < X", false);
+    tool.option("x-max", options.x_max, "X", "leave out points with L Delta^nu > X", false);
+    tool.option("exclude-eps", exclude, "LIST", "leave out the curves at these eps1 (comma-separated)");
+    tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E (saturated)", false);
+    tool.option("normalize", normalize, "HOW", "mesh (divide by the mesh-scale value) or none");
+    tool.option("min-overlap", options.min_overlap, "F", "fraction of the points that must be compared");
+    tool.option("rho-min", settings.rho_min, "R", "search box of rho");
+    tool.option("rho-max", settings.rho_max, "R", "search box of rho");
+    tool.option("nu-min", settings.nu_min, "V", "search box of nu");
+    tool.option("nu-max", settings.nu_max, "V", "search box of nu");
+    tool.option("grid", grid, "N", "grid points per exponent (ec: N/2 or more)");
+    tool.option("collapsed", collapsed, "FILE", "write the collapsed points 'eps1 delta x y yerr used'");
+    tool.option("bootstrap", bootstrap, "N", "bootstrap replicates over samples (needs --samples)");
+    tool.option("samples", samples, "FILE", "per-sample long table (gran-mean --per-sample, joined with cat)");
+    tool.seed_option(seed);
+    tool.threads_option(settings.threads);
+    tool.positional("longtable", input);
+    tool.epilog("Reads:  eps1 L COLUMN COLUMN_err [W] [level]\n"
+                "Writes: '# param value err' then rows rho nu ec quality npoints ncurves (text)");
+    tool.example("cat mean-*.txt | gran-collapse --y shear --fit-ec --max-eps 0.03 --collapsed c.txt");
+    return tool.run(argc, argv, [&] {
+        namespace sc = gran::scaling;
+        gran::cli::require(ec.has_value() != fit_ec, "give exactly one of --ec EPS and --fit-ec");
+        gran::cli::require(normalize == "mesh" || normalize == "none", "--normalize must be 'mesh' or 'none'");
+        gran::cli::require((bootstrap > 0) == !samples.empty(), "--bootstrap N and --samples FILE go together");
+        gran::cli::require(bootstrap >= 0, "--bootstrap must not be negative");
+        gran::cli::require(grid >= 3, "--grid must be at least 3");
+        gran::cli::require(options.x_max > options.x_min, "--x-max must be above --x-min");
+        gran::cli::require(settings.rho_max > settings.rho_min && settings.nu_max > settings.nu_min,
+                           "empty search box for rho or nu");
+        gran::cli::require(!fit_ec || ec_max == 0 || ec_max > ec_min, "--ec-max must be above --ec-min");
+        gran::cli::require(options.min_overlap > 0 && options.min_overlap <= 1, "--min-overlap must be in (0, 1]");
+        gran::cli::require_non_negative("min-delta", options.min_delta);
+        settings.grid_rho = settings.grid_nu = grid;
+        settings.grid_ec = std::max(grid / 2, 3);
+        settings.fit_ec = fit_ec;
+        settings.ec = ec.value_or(0);
+        settings.ec_min = ec_min;
+        settings.ec_max = ec_max;
+        sc::Preparation how;
+        how.normalize = normalize == "mesh";
+        if (!exclude.empty()) how.exclude = gran::cli::parse_number_list("exclude-eps", exclude);
+        how.max_eps = max_eps;
+
+        const auto table = gran::io::read_table(input);
+        if (y.empty()) y = sc::default_value_column(table);
+        const sc::CurveSet raw = sc::read_curves(table, y);
+        sc::Prepared prep = sc::prepare_curves(raw, how);
+        sc::CollapseProblem problem(prep.fit, options);
+        sc::resolve_ec_range(problem, settings);
+        sc::FitResult fit = sc::fit_collapse(problem, settings);
+        std::vector<std::pair<std::string, std::string>> meta{{"y", y}, {"normalize", normalize}};
+        if (bootstrap > 0) {
+            const sc::SampleTable st = sc::read_samples(gran::io::read_table(samples), y);
+            sc::check_samples_match(st, raw);
+            auto boot = sc::bootstrap_collapse(st, how, options, settings, fit.p, bootstrap, seed);
+            fit.err = boot.err;
+            meta.emplace_back("errors", "bootstrap " + std::to_string(boot.replicates) + " seed " + std::to_string(seed));
+        } else {
+            meta.emplace_back("errors", fit.hessian ? "curvature" : "curvature-diagonal");
+        }
+        if (!collapsed.empty()) {
+            gran::io::Output c(collapsed);
+            sc::write_collapsed(c.stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));
+            c.commit();
+        }
+        gran::io::Output out("");
+        sc::write_collapse_report(out.stream(), fit, fit_ec, meta);
+        out.commit();
+    });
+}
