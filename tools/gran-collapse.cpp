@@ -15,7 +15,8 @@ int main(int argc, char** argv)
         "Houdayer-Hartmann measure S on ln x = ln(L Delta^nu), ln y = ln(<X> L^rho), with a\n"
         "minimum-overlap safeguard; S is minimised over a grid, then locally (NLopt Subplex).\n"
         "Errors: with --bootstrap N --samples FILE, the standard deviation of N refits of\n"
-        "resampled samples; otherwise 2 max(1, S) H^-1, H the Hessian of N S at the minimum.");
+        "resampled samples; otherwise 4 max(1, S) H^-1, H the Hessian of N S at the minimum\n"
+        "(or the profile of N S where it is not positive definite).");
     std::string input = "-", y, exclude, normalize = "mesh", collapsed, samples;
     std::optional<double> ec;
     bool fit_ec = false;
@@ -89,8 +90,10 @@ int main(int argc, char** argv)
             fit.err = boot.err;
             meta.emplace_back("errors", "bootstrap " + std::to_string(boot.replicates) + " seed " + std::to_string(seed));
         } else {
-            meta.emplace_back("errors", fit.hessian ? "curvature" : "curvature-diagonal");
+            meta.emplace_back("errors", fit.hessian ? "curvature" : "profile");
         }
+        // A minimum on the edge of the search box is no minimum: say so in the output.
+        if (!fit.at_bound.empty()) meta.emplace_back("at-bound", fit.at_bound);
         if (!collapsed.empty()) {
             gran::io::Output c(collapsed);
             sc::write_collapsed(c.stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));

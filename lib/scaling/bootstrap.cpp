@@ -40,6 +40,7 @@ CurveSet curves_from_samples(const SampleTable& s, const std::vector<double>& dr
     CurveSet set;
     set.source = s.source;
     set.column = s.column;
+    set.has_level = true;
     std::vector<const SampleTable::Entry*> got;
     for (const auto& [key, by_sample] : s.cells) {
         got.clear();
@@ -78,19 +79,19 @@ void check_samples_match(const SampleTable& s, const CurveSet& raw)
 {
     const CurveSet all = curves_from_samples(s, s.sample_ids);
     auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+    if (!raw.has_level)
+        throw InputError(raw.source, 0, "the bootstrap needs a 'level' column to match the samples");
     for (const auto& c : raw.curves) {
         auto it = std::find_if(all.curves.begin(), all.curves.end(), [&](const Curve& d) { return d.eps1 == c.eps1; });
         if (it == all.curves.end())
             throw InputError(s.source, 0, "no samples at eps1 " + format_number(c.eps1) + " of " + display_name(raw.source));
         for (const auto& p : c.points) {
-            if (p.level < 0)
-                throw InputError(raw.source, 0, "the bootstrap needs a 'level' column to match the samples");
             auto q = std::find_if(it->points.begin(), it->points.end(), [&](const Point& r) { return r.level == p.level; });
             if (q == it->points.end() || !close(q->y, p.y) || !close(q->L, p.L) || !close(q->yerr, p.yerr))
                 throw InputError(s.source, 0,
                                  "the samples do not reproduce " + display_name(raw.source) + " at eps1 " +
                                      format_number(c.eps1) + ", level " + format_number(p.level) +
-                                     " (line " + std::to_string(p.line) + ")");
+                                     " (line " + std::to_string(p.line) + " of " + display_name(raw.source) + ")");
         }
     }
 }

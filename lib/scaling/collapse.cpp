@@ -14,8 +14,10 @@ using cli::format_number;
 namespace {
 /// What the minimisers see where the overlap safeguard fails.
 constexpr double rejected = 1e30;
-/// Variance factor of the curvature rule (see curvature_errors in collapse.hpp).
-constexpr double curvature_calibration = 1;
+/// Variance factor of the curvature rule (see curvature_errors in collapse.hpp): the HH
+/// sum compares every pair of overlapping points twice (each against the other's curve),
+/// so N S counts the information in the data about twice.
+constexpr double curvature_calibration = 2;
 } // namespace
 
 CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) : m_options(options)
@@ -50,6 +52,7 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
     const double ln_xmin = m_options.x_min > 0 ? std::log(m_options.x_min) : -INFINITY;
     const double ln_xmax = std::log(m_options.x_max);
     Quality q;
+    bool every_curve_compared = true;
     for (std::size_t i = 0; i < nc; ++i) {
         const auto& c = m_curves[i];
         const double delta = (p.ec - c.eps1) / p.ec;
@@ -64,13 +67,13 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
         }
         lo[i] = std::lower_bound(X[i].begin(), X[i].end(), ln_xmin) - X[i].begin();
         hi[i] = std::upper_bound(X[i].begin(), X[i].end(), ln_xmax) - X[i].begin();
-        if (hi[i] > lo[i]) {
-            q.admitted += hi[i] - lo[i];
-            ++q.curves;
-        }
+        q.admitted += hi[i] - lo[i];
+        ++q.curves;
+        // A curve that passes min_delta must keep two points in the x window, so that
+        // no curve can be slid out of the window.
+        if (hi[i] < lo[i] + 2) every_curve_compared = false;
     }
     double sum = 0;
-    bool every_curve_compared = true;
     for (std::size_t i = 0; i < nc; ++i) {
         std::size_t compared = 0;
         for (std::size_t j = lo[i]; j < hi[i]; ++j) {
@@ -308,9 +311,92 @@ FitResult fit_collapse(const CollapseProblem& problem, FitSettings s)
             best.q = q;
         }
     }
+    const char* names[3] = {"rho", "nu", "ec"};
+    const std::vector<double> x = to_vector(best.p, s.fit_ec);
+    const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
+    for (std::size_t d = 0; d < x.size(); ++d) {
+        const double tol = 1e-6 * (upper[d] - lower[d]);
+        if (x[d] <= lower[d] + tol || x[d] >= upper[d] - tol)
+            best.at_bound += (best.at_bound.empty() ? "" : " ") + std::string(names[d]);
+    }
     curvature_errors(problem, s, best);
     return best;
 }
+
+namespace {
+
+struct ProfileObjective {
+    const CollapseProblem* problem;
+    const FitSettings* settings;
+    int fixed;
+    double value;
+};
+
+double profile_objective(const std::vector<double>& free, std::vector<double>& /*grad*/, void* data)
+{
+    const auto* o = static_cast<const ProfileObjective*>(data);
+    std::vector<double> x;
+    for (std::size_t k = 0, f = 0; k < free.size() + 1; ++k) x.push_back(static_cast<int>(k) == o->fixed ? o->value : free[f++]);
+    Quality q = o->problem->quality(from_vector(x, *o->settings));
+    return q.ok ? q.S : rejected;
+}
+
+/// Half width of the interval where the profile of chi2 = N (S - S_min) over parameter d
+/// (the other parameters minimised at each value, from x0) stays below `rise`.
+/// Bounded by the search box.
+double profile_error(const CollapseProblem& problem, const FitSettings& s, const std::vector<double>& x0, int d,
+                     double h, double N, double S0, double rise)
+{
+    const int dim = static_cast<int>(x0.size());
+    const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
+    auto profile = [&](double value) {
+        ProfileObjective o{&problem, &s, d, value};
+        nlopt::opt opt(nlopt::LN_SBPLX, dim - 1);
+        std::vector<double> lo, hi, free, step;
+        for (int k = 0; k < dim; ++k) {
+            if (k == d) continue;
+            lo.push_back(lower[k]);
+            hi.push_back(upper[k]);
+            free.push_back(x0[k]);
+            step.push_back(std::max(1e-3 * (upper[k] - lower[k]), 1e-12));
+        }
+        opt.set_lower_bounds(lo);
+        opt.set_upper_bounds(hi);
+        opt.set_initial_step(step);
+        opt.set_min_objective(profile_objective, &o);
+        opt.set_xtol_rel(1e-7);
+        opt.set_maxeval(1500);
+        double f = rejected;
+        try {
+            opt.optimize(free, f);
+        } catch (const std::exception&) {
+            // Keep the best value seen (NLopt leaves it in free / f).
+        }
+        return f < rejected ? N * (f - S0) : INFINITY;
+    };
+    double width[2];
+    for (int side = 0; side < 2; ++side) {
+        const double dir = side ? 1 : -1, edge = side ? upper[d] : lower[d];
+        double prev = x0[d], prev_f = 0, step = h / 4;
+        width[side] = std::abs(edge - x0[d]);
+        for (int it = 0; it < 40; ++it) {
+            double v = prev + dir * step;
+            const bool last = dir > 0 ? v >= edge : v <= edge;
+            if (last) v = edge;
+            const double f = profile(v);
+            if (f >= rise) {
+                width[side] = std::abs(prev + (v - prev) * (std::isfinite(f) ? (rise - prev_f) / (f - prev_f) : 0) - x0[d]);
+                break;
+            }
+            if (last) break;
+            prev = v, prev_f = f;
+            step *= 1.5;
+        }
+    }
+    return (width[0] + width[1]) / 2;
+}
+
+} // namespace
 
 void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitResult& fit)
 {
@@ -327,9 +413,11 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
     // S jumps where a bracketing pair changes (the line through the other curves' points
     // is a least-squares fit, not an interpolation), so derivatives at the minimum itself
     // mean little. Instead: per parameter, the step h where chi2 rises by about
-    // `reach` on average over both sides, then a least-squares quadratic through chi2 on
-    // a grid of offsets {-1, -1/2, 0, 1/2, 1} h in every direction; its Hessian is H.
-    const double reach = 4;
+    // `reach` = 4 max(1, S_min) on average over both sides (the two-sigma contour of the
+    // inflated errors), then a least-squares quadratic through chi2 on a grid of offsets
+    // {-1, -1/2, 0, 1/2, 1} h in every direction; its Hessian is H.
+    const double scale = std::max(1.0, S0);
+    const double reach = 4 * scale;
     double h[3] = {0, 0, 0};
     for (int d = 0; d < dim; ++d) {
         const double room = std::min(x0[d] - lower[d], upper[d] - x0[d]);
@@ -382,14 +470,13 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
                 H[a * dim + b] = H[b * dim + a] = coef[k++] / (h[a] * h[b]);
             }
     }
-    const double scale = std::max(1.0, S0);
     std::vector<double> err(dim), inv;
     fit.hessian = solved && invert_positive_definite(H, dim, inv);
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian)
             err[d] = std::sqrt(curvature_calibration * 2 * scale * inv[d * dim + d]);
-        else // no usable curvature: the step that raised chi2 by `reach` (a 2-sigma-like width)
-            err[d] = h[d] / 2 * std::sqrt(curvature_calibration * scale);
+        else // no usable curvature (a curved or flat valley): the profile of chi2
+            err[d] = profile_error(problem, s, x0, d, h[d], N, S0, scale * curvature_calibration);
     }
     fit.err = {err[0], err[1], s.fit_ec ? err[2] : 0.0};
 }

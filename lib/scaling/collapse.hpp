@@ -28,7 +28,7 @@ struct Quality {
     double S = std::numeric_limits<double>::infinity();
     std::size_t npoints = 0;   ///< points compared (terms in S)
     std::size_t admitted = 0;  ///< points that passed min_delta and the x window
-    std::size_t curves = 0;    ///< curves with admitted points
+    std::size_t curves = 0;    ///< curves that pass min_delta
     bool ok = false;           ///< the minimum-overlap safeguard holds
 };
 
@@ -44,8 +44,9 @@ public:
     /// giving Y_fit and its variance V at X_ij; then
     ///     S = (1/N) sum (Y_ij - Y_fit)^2 / (dY_ij^2 + V)
     /// over the N points that have at least one bracketing curve. The safeguard (ok)
-    /// requires at least two curves, N >= min_overlap * admitted, and every admitted
-    /// curve to have a compared point, so curves cannot win by sliding apart.
+    /// requires at least two curves, N >= min_overlap * admitted, and every curve that
+    /// passes min_delta to keep two points in the x window and to have a compared point,
+    /// so that curves cannot win by sliding apart or out of the window.
     /// Curves are taken in eps1 order and points in L order: the result does not depend
     /// on the order of the input rows. Thread-safe.
     Quality quality(const CollapseParams& p) const;
@@ -80,6 +81,7 @@ struct FitResult {
     CollapseParams p, err;
     Quality q;
     bool hessian = true;   ///< false when the curvature matrix was not positive definite
+    std::string at_bound;  ///< names of the parameters on the edge of the search box
 };
 
 /// The default ec range when fitting it: (largest eps1, 2 * largest eps1], or the
@@ -95,11 +97,18 @@ FitResult fit_collapse(const CollapseProblem& problem, FitSettings settings);
 CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings& settings,
                                const CollapseParams& start, Quality* quality = nullptr);
 
-/// Curvature errors at a minimum p: with chi2(p) = N S(p) (N the points compared at p),
-/// the covariance is 2 H^-1 max(1, S_min), H the finite-difference Hessian of chi2
-/// (steps chosen so that chi2 rises by about one). The factor max(1, S_min) inflates
-/// the errors of an imperfect collapse. Falls back to the diagonal of H when H is not
-/// positive definite (and sets hessian = false).
+/// Curvature errors at a minimum p: with chi2(p) = N (S(p) - S_min) (N the points
+/// compared at p), the covariance is 2 c H^-1 max(1, S_min), H the Hessian of a
+/// least-squares quadratic fitted to chi2 on a 5^d grid of offsets reaching where chi2
+/// rises by 4 max(1, S_min) along each axis (S is piecewise smooth with jumps, so a
+/// fitted quadratic is steadier than finite differences at the minimum). The factor
+/// max(1, S_min) inflates the errors of an imperfect collapse; c = 2 because the HH sum
+/// compares every overlapping pair of points twice (each against the other's curve), so
+/// N S counts the information about twice (planted families confirm it: with c = 1 the
+/// 3-sigma intervals held the truth in 92-100 % of 200 seeds). When H is not positive
+/// definite (a curved or flat valley), each error is instead the half width of the
+/// interval where the profile of chi2 (the other parameters minimised) stays below
+/// c max(1, S_min), and hessian = false.
 void curvature_errors(const CollapseProblem& problem, const FitSettings& settings, FitResult& fit);
 
 /// The points of a collapse for plotting: eps1 delta x y yerr used, one row per point

@@ -47,6 +47,7 @@ CurveSet read_curves(const io::Table& t, const std::string& column)
                       c_e = t.column(column + "_err");
     const auto c_W = t.find_column("W");
     const auto c_level = t.find_column("level");
+    set.has_level = c_level.has_value();
     struct Row { double eps1; Point p; };
     std::vector<Row> rows;
     rows.reserve(t.rows());
@@ -55,7 +56,7 @@ CurveSet read_curves(const io::Table& t, const std::string& column)
         p.L = t.at(r, c_L);
         p.y = t.at(r, c_y);
         p.yerr = t.at(r, c_e);
-        p.level = c_level ? t.at(r, *c_level) : -1;
+        p.level = c_level ? t.at(r, *c_level) : 0;
         p.mesh = c_W && t.at(r, *c_W) == 0;
         p.line = t.row_line[r];
         if (!(p.L > 0)) throw InputError(t.source, p.line, "L must be positive (got " + format_number(p.L) + ")");

@@ -12,7 +12,7 @@ namespace gran::scaling {
 /// One point of a curve: the scale L, the value y > 0 and its standard error.
 struct Point {
     double L = 0, y = 0, yerr = 0;
-    double level = -1;       ///< the level column when present, else -1
+    double level = 0;        ///< the level column when present (CurveSet::has_level)
     bool mesh = false;       ///< the mesh-scale row (W = 0, or the smallest L without a W column)
     std::size_t line = 0;    ///< source line, for messages
 };
@@ -27,6 +27,7 @@ struct Curve {
 struct CurveSet {
     std::string source;   ///< file name, for messages
     std::string column;   ///< the value column
+    bool has_level = false; ///< the points carry the table's level column
     std::vector<Curve> curves;
     std::size_t size() const { return curves.size(); }
     std::size_t point_count() const;

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/random.hpp"
+#include "io/numbers.hpp"
+#include "io/table.hpp"
 #include "scaling/collapse.hpp"
 #include "scaling/synthetic.hpp"
 
@@ -165,6 +167,7 @@ Coverage coverage_study(const Shape& shape, bool fit_ec, int seeds, double rel_e
 TEST_CASE("with noise, the planted exponents lie inside three reported standard errors nearly always",
           "[scaling][collapse]")
 {
+    // 40 seeds per shape keep this fast; the [slow] study below uses 200 and fits ec too.
     for (const auto& shape : shapes(0.5)) {
         Coverage c = coverage_study(shape, false, 40, 0.03);
         for (int d = 0; d < 2; ++d) {
@@ -173,7 +176,51 @@ TEST_CASE("with noise, the planted exponents lie inside three reported standard 
             CHECK(c.fraction(d, 3) >= 0.95);
             CHECK(c.fraction(d, 1) >= 0.5);
             CHECK(c.fraction(d, 1) <= 0.95); // errors not so wide that they say nothing
-            WARN(shape.name << " d" << d << " " << c.fraction(d, 1) << " " << c.fraction(d, 2) << " " << c.fraction(d, 3));
         }
     }
+}
+
+TEST_CASE("coverage of the curvature errors over 200 seeds, with and without fitting ec", "[scaling][collapse][.][slow]")
+{
+    for (bool fit_ec : {false, true})
+        for (const auto& shape : shapes(0.5)) {
+            Coverage c = coverage_study(shape, fit_ec, 200, 0.03);
+            for (int d = 0; d < (fit_ec ? 3 : 2); ++d) {
+                WARN((fit_ec ? "fit ec, " : "fixed ec, ") << shape.name << ", " << (d == 0 ? "rho" : d == 1 ? "nu" : "ec")
+                                                          << ": within 1/2/3 sigma " << c.fraction(d, 1) << " "
+                                                          << c.fraction(d, 2) << " " << c.fraction(d, 3));
+                // Measured (c = 2): within 3 sigma 0.995-1 with ec fixed, 0.945-1 with ec fitted.
+                CHECK(c.fraction(d, 3) >= (fit_ec ? 0.93 : 0.97));
+                CHECK(c.fraction(d, 1) >= 0.55);
+            }
+        }
+}
+
+TEST_CASE("the fit does not depend on the order of the input rows", "[scaling][collapse]")
+{
+    auto f = family(0.5, 1.2, 0.05, shapes(0.5)[2].H);
+    gran::Random noise(11);
+    CurveSet set = make_family(f, &noise);
+    std::vector<std::string> rows;
+    for (const auto& c : set.curves)
+        for (const auto& p : c.points)
+            rows.push_back(gran::io::to_text(c.eps1) + " " + gran::io::to_text(p.L) + " " + gran::io::to_text(p.y) +
+                           " " + gran::io::to_text(p.yerr));
+    auto fit = [&](const std::vector<std::string>& r) {
+        std::string text = "# eps1 L y y_err\n";
+        for (const auto& line : r) text += line + "\n";
+        CurveSet s = read_curves(gran::io::parse_table(text, "t"), "y");
+        FitSettings settings;
+        settings.fit_ec = true;
+        return fit_collapse(CollapseProblem(s, {}), settings);
+    };
+    FitResult a = fit(rows);
+    gran::Random random(2);
+    random.shuffle(rows);
+    FitResult b = fit(rows);
+    CHECK(a.p.rho == b.p.rho);
+    CHECK(a.p.nu == b.p.nu);
+    CHECK(a.p.ec == b.p.ec);
+    CHECK(a.q.S == b.q.S);
+    CHECK(a.err.nu == b.err.nu);
 }

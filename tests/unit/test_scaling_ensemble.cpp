@@ -1,0 +1,142 @@
+// Tests of the ensemble statistics and of the long-table curves (scaling/ensemble, scaling/curves).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "io/table.hpp"
+#include "scaling/curves.hpp"
+#include "scaling/ensemble.hpp"
+
+using namespace gran;
+using namespace gran::scaling;
+
+namespace {
+
+io::Table table(const std::string& text, const std::string& name = "t.txt") { return io::parse_table(text, name); }
+
+} // namespace
+
+TEST_CASE("the ensemble mean and standard error match a hand computation", "[scaling][ensemble]")
+{
+    // Three samples with shear 1, 2, 6 at level 0: mean 3, sample variance ((4 + 1 + 9) / 2) = 7,
+    // standard error sqrt(7 / 3).
+    std::vector<io::Table> t{table("# level W L ncells shear\n0 10 10 1 1\n1 0 1 50 4\n"),
+                             table("# level W L ncells shear\n1 0 2 40 4\n0 12 11 1 2\n"),
+                             table("# level W L ncells shear\n0 14 12 1 6\n1 0 3 60 4\n")};
+    EnsembleMean m = ensemble_mean(t);
+    REQUIRE(m.level == std::vector<double>{0, 1});
+    REQUIRE(m.value_names == std::vector<std::string>{"shear"});
+    CHECK(m.n == 3);
+    CHECK(m.L[0] == Approx(11));
+    CHECK(m.W[0] == Approx(12));
+    CHECK(m.L[1] == Approx(2));
+    CHECK(m.mean[0][0] == Approx(3));
+    CHECK(m.err[0][0] == Approx(std::sqrt(7.0 / 3)));
+    CHECK(m.mean[0][1] == Approx(4));
+    CHECK(m.err[0][1] == 0);
+
+    std::ostringstream out;
+    write_ensemble_mean(out, m, {parse_tag("eps1=0.01")});
+    io::Table back = table(out.str());
+    REQUIRE(back.columns == std::vector<std::string>{"level", "W", "L", "shear", "shear_err", "n", "eps1"});
+    CHECK(back.at(0, back.column("eps1")) == 0.01);
+    CHECK(back.at(1, back.column("n")) == 3);
+}
+
+TEST_CASE("the standard error shrinks as one over sqrt(n) for independent samples", "[scaling][ensemble]")
+{
+    // Samples drawn uniformly in [0, 1): standard deviation 1/sqrt(12); the mean's error is
+    // that over sqrt(n) (checked within 10 %, the scatter of a 400-sample estimate).
+    Random random(5);
+    std::vector<io::Table> t;
+    for (int s = 0; s < 400; ++s)
+        t.push_back(table("# level L div\n0 1 " + std::to_string(random.uniform()) + "\n"));
+    EnsembleMean m = ensemble_mean(t);
+    CHECK(m.mean[0][0] == Approx(0.5).margin(0.05));
+    CHECK(m.err[0][0] == Approx(1 / std::sqrt(12.0) / 20).epsilon(0.1));
+}
+
+TEST_CASE("tables that disagree on their levels or columns are named", "[scaling][ensemble]")
+{
+    const std::string a = "# level W L div shear\n0 1 1 1 1\n1 0 0.5 2 2\n";
+    try {
+        ensemble_mean({table(a, "a"), table("# level W L div shear\n0 1 1 1 1\n", "b")});
+        FAIL("no error");
+    } catch (const InputError& e) {
+        CHECK(e.file == "b");
+        CHECK(std::string(e.what()).find("no level 1") != std::string::npos);
+    }
+    try {
+        ensemble_mean({table(a, "a"), table(a, "b"), table("# level W L div\n0 1 1 1\n1 0 0.5 2\n", "c")});
+        FAIL("no error");
+    } catch (const InputError& e) {
+        CHECK(e.file == "c");
+    }
+    CHECK_THROWS_AS(ensemble_mean({table(a, "a")}), Failure);
+    CHECK_THROWS_AS(ensemble_mean({table(a, "a"), table("# level W L div shear\n0 1 1 1 1\n0 0 0.5 2 2\n", "b")}),
+                    InputError);
+    CHECK_THROWS_AS(parse_tag("eps1"), UsageError);
+    CHECK_THROWS_AS(parse_tag("eps1=nan"), UsageError);
+}
+
+TEST_CASE("curves from a long table do not depend on the order of its rows", "[scaling][curves]")
+{
+    std::vector<std::string> rows{"0.02 4 4 0.5 0.01", "0.01 1 0 2 0.02", "0.02 1 0 1 0.01",
+                                  "0.01 4 4 0.9 0.02", "0.02 2 2 0.7 0.01", "0.01 2 2 1.2 0.02"};
+    auto make = [&](const std::vector<std::string>& r) {
+        std::string text = "# eps1 L W shear shear_err\n";
+        for (const auto& line : r) text += line + "\n";
+        return read_curves(table(text), "shear");
+    };
+    CurveSet a = make(rows);
+    Random random(3);
+    random.shuffle(rows);
+    CurveSet b = make(rows);
+    REQUIRE(a.size() == 2);
+    REQUIRE(b.size() == 2);
+    for (std::size_t c = 0; c < 2; ++c) {
+        CHECK(a.curves[c].eps1 == b.curves[c].eps1);
+        for (std::size_t k = 0; k < 3; ++k) {
+            CHECK(a.curves[c].points[k].L == b.curves[c].points[k].L);
+            CHECK(a.curves[c].points[k].y == b.curves[c].points[k].y);
+        }
+    }
+    CHECK(a.curves[0].eps1 == 0.01);
+    CHECK(a.curves[0].points[0].mesh);
+
+    normalize_by_mesh(a);
+    CHECK(a.curves[0].points[0].y == 1);
+    CHECK(a.curves[0].points[0].yerr == Approx(0.01));
+    CHECK(a.curves[0].points[2].y == Approx(0.45));
+    CHECK(a.curves[1].points[2].yerr == Approx(0.01));
+}
+
+TEST_CASE("excluded curves are set apart, and bad values are rejected with their line", "[scaling][curves]")
+{
+    CurveSet s = read_curves(table("# eps1 L y y_err\n0.01 1 1 0.1\n0.02 1 1 0.1\n0.03 1 1 0.1\n0.04 1 0 0.1\n"), "y");
+    auto dropped = exclude_curves(s, {0.02}, 0.035);
+    REQUIRE(s.size() == 2);
+    CHECK(s.curves[0].eps1 == 0.01);
+    CHECK(s.curves[1].eps1 == 0.03);
+    REQUIRE(dropped.size() == 2);
+    CHECK(dropped[1].eps1 == 0.04);
+    CHECK_NOTHROW(require_positive_values(s));
+
+    CurveSet z = read_curves(table("# eps1 L y y_err\n0.01 1 1 0.1\n0.01 2 0 0.1\n"), "y");
+    try {
+        require_positive_values(z);
+        FAIL("no error");
+    } catch (const InputError& e) {
+        CHECK(e.line == 3);
+    }
+    CHECK_THROWS_AS(read_curves(table("# eps1 L y y_err\n0.01 1 1 0.1\n0.01 1 2 0.1\n"), "y"), InputError);
+    CHECK_THROWS_AS(read_curves(table("# eps1 L y y_err\n0.01 0 1 0.1\n"), "y"), InputError);
+    CHECK_THROWS_AS(read_curves(table("# eps1 L W y y_err\n0.01 1 1 1 0.1\n"), "y"), InputError);
+    CHECK(default_value_column(table("# eps1 L y y_err\n")) == "y");
+    CHECK_THROWS_AS(default_value_column(table("# eps1 L y y_err z z_err\n")), UsageError);
+}
