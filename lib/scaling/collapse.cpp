@@ -316,8 +316,10 @@ FitResult fit_collapse(const CollapseProblem& problem, FitSettings s)
     const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
     for (std::size_t d = 0; d < x.size(); ++d) {
         const double tol = 1e-6 * (upper[d] - lower[d]);
-        if (x[d] <= lower[d] + tol || x[d] >= upper[d] - tol)
-            best.at_bound += (best.at_bound.empty() ? "" : " ") + std::string(names[d]);
+        if (x[d] <= lower[d] + tol || x[d] >= upper[d] - tol) {
+            if (!best.at_bound.empty()) best.at_bound += ' ';
+            best.at_bound.append(names[d]);
+        }
     }
     curvature_errors(problem, s, best);
     return best;

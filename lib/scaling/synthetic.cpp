@@ -15,8 +15,8 @@ double normal(Random& random)
 CurveSet make_family(const SyntheticFamily& f, Random* noise)
 {
     CurveSet set;
-    set.source = "synthetic";
-    set.column = "y";
+    set.source.assign("synthetic");
+    set.column.assign(1, 'y');
     for (double e : f.eps1) {
         Curve c;
         c.eps1 = e;
