@@ -1,6 +1,10 @@
 #include "io/table_parallel.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <future>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -149,21 +153,136 @@ Table parse_table_parallel(std::string_view text, const std::string& source, int
     return t;
 }
 
+namespace {
+
+/// Where to cut pending so that the cut starts a data line preceded by a data line
+/// (no block of comment lines is separated from its rows), at a position after
+/// `after`; 0 when there is none.
+std::size_t safe_cut(const std::string& pending, std::size_t after)
+{
+    auto is_data = [](std::string_view line) { return !blank(line) && !comment(line); };
+    const std::string_view text(pending);
+    std::size_t e = text.rfind('\n');
+    // Walk back over complete lines: L = [s, e) and the line before it, P = [ps, s - 1).
+    while (e != std::string_view::npos && e > after) {
+        const std::size_t nl = e == 0 ? std::string_view::npos : text.rfind('\n', e - 1);
+        if (nl == std::string_view::npos) return 0;
+        const std::size_t s = nl + 1;
+        const std::size_t pnl = nl == 0 ? std::string_view::npos : text.rfind('\n', nl - 1);
+        const std::size_t ps = pnl == std::string_view::npos ? 0 : pnl + 1;
+        if (s <= after) return 0;
+        if (is_data(text.substr(s, e - s)) && is_data(text.substr(ps, nl - ps))) return s;
+        e = nl;
+    }
+    return 0;
+}
+
+} // namespace
+
 Table read_table_parallel(const std::string& path, int threads)
 {
-    return parse_table_parallel(read_all(path), path, threads);
+    const int nt = std::min(thread_count(threads), 64);
+    if (nt <= 1) return read_table(path);
+    // Streamed: chunks of rows are handed to parsing threads while the rest is still
+    // being read, so parsing overlaps with the program writing into the pipe.
+    const bool is_stdin = path == "-";
+    std::FILE* f = is_stdin ? stdin : std::fopen(path.c_str(), "rb");
+    if (!f) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+    struct Task {
+        std::future<Table> result;
+        std::size_t first_line; ///< line number (1-based) of the chunk's first line
+        bool with_prefix;       ///< parsed as prefix + chunk (every chunk but the first)
+    };
+    std::vector<Task> tasks;
+    std::string pending, prefix;
+    bool have_prefix = false;
+    std::size_t prefix_lines = 0, next_line = 1;
+    auto launch = [&](std::string chunk) {
+        const bool with_prefix = !tasks.empty();
+        const std::size_t lines = static_cast<std::size_t>(std::count(chunk.begin(), chunk.end(), '\n'));
+        std::string text = with_prefix ? prefix + chunk : std::move(chunk);
+        if (tasks.size() >= static_cast<std::size_t>(nt)) tasks[tasks.size() - static_cast<std::size_t>(nt)].result.wait();
+        tasks.push_back({std::async(std::launch::async, [text = std::move(text), &path] { return parse_table(text, path); }),
+                         next_line, with_prefix});
+        next_line += lines;
+    };
+    std::vector<char> buf(1 << 16);
+    std::size_t got;
+    while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
+        pending.append(buf.data(), got);
+        if (!have_prefix) {
+            // The prefix ends where the first complete data line starts.
+            std::size_t pos = 0, next;
+            std::size_t lines = 0;
+            while (pos < pending.size()) {
+                if (pending.find('\n', pos) == std::string::npos) break;
+                std::string_view line = line_at(pending, pos, next);
+                if (!blank(line) && !comment(line)) {
+                    prefix = pending.substr(0, pos);
+                    prefix_lines = lines;
+                    have_prefix = prefix_lines > 0;
+                    break;
+                }
+                pos = next;
+                ++lines;
+            }
+            if (!have_prefix && pos < pending.size() && pending.find('\n', pos) != std::string::npos) break; // data before any header: let parse_table say so
+        }
+        if (have_prefix && pending.size() >= min_chunk_bytes) {
+            const std::size_t cut = safe_cut(pending, tasks.empty() ? prefix.size() : 0);
+            if (cut > 0) {
+                launch(pending.substr(0, cut));
+                pending.erase(0, cut);
+            }
+        }
+    }
+    // Read the rest (when stopped early) so that errors are reported for the whole input.
+    while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) pending.append(buf.data(), got);
+    const bool failed = std::ferror(f);
+    const int err = errno;
+    if (!is_stdin) std::fclose(f);
+    if (failed) throw InputError(path, 0, std::string("read error: ") + std::strerror(err));
+    if (tasks.empty()) return parse_table(pending, path);
+    if (!pending.empty()) launch(std::move(pending));
+
+    std::vector<Table> parts;
+    parts.reserve(tasks.size());
+    for (auto& t : tasks) {
+        const std::size_t shift = t.first_line - (prefix_lines + 1);
+        try {
+            parts.push_back(t.result.get());
+        } catch (const InputError& e) {
+            const std::size_t line = (t.with_prefix && e.line > prefix_lines) ? e.line + shift : e.line;
+            throw InputError(e.file, line, e.what());
+        }
+        if (t.with_prefix)
+            for (auto& l : parts.back().row_line) l += shift;
+    }
+    Table out = std::move(parts[0]);
+    std::size_t total = out.values.size(), rows = out.row_line.size();
+    for (std::size_t c = 1; c < parts.size(); ++c) {
+        total += parts[c].values.size();
+        rows += parts[c].row_line.size();
+    }
+    out.values.reserve(total);
+    out.row_line.reserve(rows);
+    for (std::size_t c = 1; c < parts.size(); ++c) {
+        out.values.insert(out.values.end(), parts[c].values.begin(), parts[c].values.end());
+        out.row_line.insert(out.row_line.end(), parts[c].row_line.begin(), parts[c].row_line.end());
+    }
+    return out;
 }
 
 void write_rows_parallel(std::ostream& out, const std::vector<std::string>& columns, std::size_t rows,
                          const std::function<void(std::size_t, double*)>& fill, int threads)
 {
     const std::size_t nc = columns.size();
-    const std::size_t per_chunk = 4096;
+    const std::size_t per_chunk = 1024;
     const std::size_t nchunks = (rows + per_chunk - 1) / per_chunk;
     const int nt = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(thread_count(threads)), std::max<std::size_t>(nchunks, 1)));
     // Chunks are formatted in parallel a batch at a time and written in order, so memory
     // stays bounded; the first non-finite value (in row order) is reported.
-    const std::size_t batch = static_cast<std::size_t>(nt) * 4;
+    const std::size_t batch = static_cast<std::size_t>(nt);
     std::vector<std::string> text(batch);
     std::vector<std::size_t> bad_row(batch), bad_col(batch);
     for (std::size_t b0 = 0; b0 < nchunks; b0 += batch) {

@@ -2,6 +2,10 @@
 // threaded reader and writer agree exactly with parse_table and TableWriter.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -101,4 +105,31 @@ TEST_CASE("the threaded row writer writes exactly what TableWriter writes", "[st
     REQUIRE_THROWS_WITH(io::write_rows_parallel(sink, cols, 20000, [&](std::size_t r, double* out) {
         for (int k = 0; k < 3; ++k) out[k] = v[3 * r + k];
     }, 2), "row 15001, column 'c': value is not finite");
+}
+
+TEST_CASE("the streamed table reader gives exactly read_table's result and errors", "[strain][io]")
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("gran-test-stream-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    auto write = [&](const std::string& name, const std::string& text) {
+        const auto p = (dir / name).string();
+        std::ofstream(p, std::ios::binary) << text;
+        return p;
+    };
+    for (bool breaks : {false, true}) {
+        const auto p = write("t.txt", big_table(80000, 7, breaks));
+        auto serial = io::read_table(p);
+        for (int threads : {1, 2, 5}) require_same(io::read_table_parallel(p, threads), serial);
+    }
+    std::string text = big_table(80000, 8, true);
+    text.insert(text.rfind('\n', text.size() - 5000) + 1, "1 2 3 4\n");
+    const auto bad = write("bad.txt", text);
+    const std::size_t want = error_line([&] { io::read_table(bad); });
+    REQUIRE(want > 70000);
+    REQUIRE(error_line([&] { io::read_table_parallel(bad, 2); }) == want);
+    const auto small = write("small.txt", big_table(5, 9, false));
+    require_same(io::read_table_parallel(small, 4), io::read_table(small));
+    const auto headless = write("headless.txt", "1 2 3\n" + big_table(80000, 9, false));
+    REQUIRE(error_line([&] { io::read_table_parallel(headless, 2); }) == 1);
+    std::filesystem::remove_all(dir);
 }
