@@ -25,11 +25,15 @@ struct Array {
 
 void ascii_values(std::string& s, const Array& a)
 {
+    // Twelve values a line, separated by single spaces.
     std::size_t n = 0;
-    auto sep = [&] { s += (++n % 12 == 0) ? '\n' : ' '; };
-    for (double v : a.f64) { io::append_number(s, v); sep(); }
-    for (std::int64_t v : a.i64) { io::append_number(s, v); sep(); }
-    for (std::uint8_t v : a.u8) { io::append_number(s, static_cast<std::int64_t>(v)); sep(); }
+    auto sep = [&] {
+        if (n) s += n % 12 == 0 ? '\n' : ' ';
+        ++n;
+    };
+    for (double v : a.f64) { sep(); io::append_number(s, v); }
+    for (std::int64_t v : a.i64) { sep(); io::append_number(s, v); }
+    for (std::uint8_t v : a.u8) { sep(); io::append_number(s, static_cast<std::int64_t>(v)); }
     s += '\n';
 }
 
