@@ -77,15 +77,23 @@ $(B)/%.o: %.cpp | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS_ALL) $(CXXFLAGS_ALL) -c $< -o $@
 
-$(ARCHIVE): $(LIB_OBJ)
+# The archive and the test binary also depend on the list of their objects, so a
+# source file that appears (a merge, a new module) relinks even when its object is old.
+define record_list
+$(shell mkdir -p $(B) && { echo '$(2)' | cmp -s - $(1) || echo '$(2)' > $(1); })
+endef
+$(call record_list,$(B)/lib-objects.list,$(LIB_OBJ))
+$(call record_list,$(B)/test-objects.list,$(TEST_OBJ))
+
+$(ARCHIVE): $(LIB_OBJ) $(B)/lib-objects.list
 	@mkdir -p $(@D)
-	rm -f $@ && ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $(LIB_OBJ)
 
 $(BIN)/%: $(B)/tools/%.o $(ARCHIVE)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_ALL) $< $(ARCHIVE) $(LDLIBS_ALL) -o $@
 
-$(UNIT): $(TEST_OBJ) $(ARCHIVE)
+$(UNIT): $(TEST_OBJ) $(ARCHIVE) $(B)/test-objects.list
 	$(CXX) $(CXXFLAGS_ALL) $(TEST_OBJ) $(ARCHIVE) $(LDLIBS_ALL) -o $@
 
 # Sanitizer reports must not pass for an expected exit 1.
