@@ -59,11 +59,11 @@ int main(int argc, char** argv)
         auto stage = [&](const char* name, const std::function<void()>& f) { stages.push_back({name, median_ms(repeats, f)}); };
         stage("diff: read A and B", [&] { da = io::read_all(a); db = io::read_all(b); ca = io::parse_configuration(da, a); cb = io::parse_configuration(db, b); });
         stage("diff: match and unwrap", [&] { d = strain::displacements(ca, cb, a, b); });
-        stage("diff: write table", [&] { std::ostringstream s; strain::write_displacements(s, d); dtext = s.str(); });
+        stage("diff: write table", [&] { std::ostringstream s; strain::write_displacements(s, d, 1); dtext = s.str(); });
         stage("grad: parse table", [&] { dtable = io::parse_table(dtext, "d"); d = strain::displacements_from_table(dtable); });
         stage("grad: triangulate (CGAL)", [&] { tris = strain::periodic_delaunay(d.x, d.y, d.box, &d.id, &info); });
         stage("grad: gradients and sort", [&] { field = strain::triangle_gradients(d, tris); });
-        stage("grad: write table", [&] { std::ostringstream s; strain::write_triangles(s, field); ttext = s.str(); });
+        stage("grad: write table", [&] { std::ostringstream s; strain::write_triangles(s, field, 1); ttext = s.str(); });
         stage("cg: parse table", [&] { ttable = io::parse_table(ttext, "t"); field = strain::triangles_from_table(ttable); });
         stage("cg: coarse-grain", [&] { rows = strain::coarse_grain(field, {}, strain::default_max_level(field.size())); });
         double total = 0;
