@@ -279,3 +279,27 @@ TEST_CASE("the triangle table is canonical: independent of input order and round
     strain::write_triangles(s3, back);
     REQUIRE(s3.str() == s1.str());
 }
+
+TEST_CASE("near-duplicate grains give finite gradients and the right mean", "[strain][gradient]")
+{
+    auto a = random_grains(80, 8, box1);
+    // Grain 1 sits 1e-9 from grain 0 (and moves with the affine field plus a kick).
+    a.x[1] = a.x[0] + 1e-9;
+    a.y[1] = a.y[0];
+    a.ix[1] = a.ix[0];
+    a.iy[1] = a.iy[0];
+    auto b = deformed(a, box2, no_fluctuation);
+    for (std::size_t k = 0; k < b.size(); ++k)
+        if (b.id[k] == a.id[1]) b.x[k] += 1e-3;
+    auto f = strain::triangulate_gradients(strain::displacements(a, b, "a", "b"));
+    REQUIRE(f.size() == 160);
+    double area = 0, mean = 0;
+    for (std::size_t t = 0; t < f.size(); ++t) {
+        REQUIRE(std::isfinite(f.grad[t].dudx + f.grad[t].dudy + f.grad[t].dvdx + f.grad[t].dvdy));
+        area += f.area[t];
+        mean += f.area[t] * f.grad[t].dudx;
+    }
+    // The kick is a localised fluctuation: the area-weighted mean is still the affine part.
+    REQUIRE(area == Approx(box1.area()).epsilon(1e-12));
+    REQUIRE(mean / area == Approx(1e-3).margin(1e-12));
+}

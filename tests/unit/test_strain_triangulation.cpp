@@ -291,3 +291,30 @@ TEST_CASE("honeycombs with arbitrary origins and scales triangulate consistently
         require_periodic_triangulation(p, strain::periodic_delaunay(p.x, p.y, p.box));
     }
 }
+
+TEST_CASE("lattices perturbed at every scale down to rounding stay valid triangulations",
+          "[strain][triangulation]")
+{
+    // Nearly co-circular quadruples: perturbations from far below the snapping grid
+    // (which snaps them back onto the lattice) to well above it.
+    Random rng(13);
+    for (double eps : {1e-17, 1e-15, 1e-13, 1e-11, 1e-9, 1e-6}) {
+        Points p;
+        p.box = {-1.7, -1.7 + 9 * 0.7, 3.1, 3.1 + 7 * 0.9};
+        for (int i = 0; i < 9; ++i)
+            for (int j = 0; j < 7; ++j)
+                p.add(-1.7 + (i + 0.3) * 0.7 + eps * rng.uniform(-1, 1), 3.1 + (j + 0.6) * 0.9 + eps * rng.uniform(-1, 1));
+        require_periodic_triangulation(p, strain::periodic_delaunay(p.x, p.y, p.box));
+    }
+}
+
+TEST_CASE("nearly coincident points triangulate with tiny but valid triangles", "[strain][triangulation]")
+{
+    Random rng(17);
+    Points p;
+    p.box = {0, 10, 0, 10};
+    for (int i = 0; i < 40; ++i) p.add(rng.uniform(0, 10), rng.uniform(0, 10));
+    p.add(p.x[3] + 1e-9, p.y[3]);          // a near-duplicate, 1e-10 of the cell away
+    p.add(p.x[5] + 1e-11, p.y[5] - 1e-11); // three steps of the snapping grid (3.6e-12 here)
+    require_periodic_triangulation(p, strain::periodic_delaunay(p.x, p.y, p.box));
+}
