@@ -58,7 +58,7 @@ int main(int argc, char** argv)
                                          fields, tris.box, int(*map_level));
         }
         gran::io::Output out(output);
-        gran::strain::write_scale_table(out.stream(), rows, fields, tris.box);
+        gran::strain::write_scale_table(out.stream(), rows, fields, tris.box, shuffle_seed ? &*shuffle_seed : nullptr);
         if (map_out) map_out->commit();
         out.commit();
     });

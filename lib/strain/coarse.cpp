@@ -189,7 +189,7 @@ void shuffle_gradients(TriangleField& f, std::uint64_t seed)
 }
 
 void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
-                       const Box& box)
+                       const Box& box, const std::uint64_t* shuffle_seed)
 {
     std::vector<std::string> cols{"level", "W", "L", "ncells"};
     if (fields.div) cols.emplace_back("div");
@@ -197,6 +197,7 @@ void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, con
     io::TableWriter w(out, cols);
     w.meta("cell", std::vector<double>{box.lx(), box.ly()});
     w.meta("origin", std::vector<double>{box.xlo, box.ylo});
+    if (shuffle_seed) w.meta("shuffle", std::to_string(*shuffle_seed));
     for (const auto& r : rows) {
         std::vector<double> v{static_cast<double>(r.level), r.W, r.L, static_cast<double>(r.ncells)};
         if (fields.div) v.push_back(r.div);

@@ -51,9 +51,10 @@ std::vector<CellValue> cell_map(const TriangleField& f, const FieldSet& fields, 
 /// Null test: permute the gradients randomly among the triangles (same geometry).
 void shuffle_gradients(TriangleField& f, std::uint64_t seed);
 
-/// `level W L ncells div shear` (a column only for each requested field).
+/// `level W L ncells div shear` (a column only for each requested field), with
+/// `# cell`, `# origin` and, for the null test, `# shuffle SEED`.
 void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
-                       const Box& box);
+                       const Box& box, const std::uint64_t* shuffle_seed = nullptr);
 /// `cx cy L div absdiv shear` (div and absdiv only with div, shear only with shear),
 /// with `# level K` and `# cellsize Wx Wy`.
 void write_cell_map(std::ostream& out, const std::vector<CellValue>& cells, const FieldSet& fields,
