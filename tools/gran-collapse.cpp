@@ -17,7 +17,7 @@ int main(int argc, char** argv)
         "Errors: with --bootstrap N --samples FILE, the standard deviation of N refits of\n"
         "resampled samples; otherwise 4 max(1, S) H^-1, H the Hessian of N S at the minimum\n"
         "(or the profile of N S where it is not positive definite).");
-    std::string input = "-", y, exclude, normalize = "mesh", collapsed, samples;
+    std::string input = "-", y, exclude, normalize = "mesh", collapsed, samples, local_fit = "line";
     std::optional<double> ec;
     bool fit_ec = false;
     double ec_min = 0, ec_max = 0, max_eps = 1e300;
@@ -37,6 +37,8 @@ int main(int argc, char** argv)
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E (saturated)", false);
     tool.option("normalize", normalize, "HOW", "mesh (divide by the mesh-scale value) or none");
     tool.option("min-overlap", options.min_overlap, "F", "fraction of the points that must be compared");
+    tool.option("local-fit", local_fit, "HOW", "line (Houdayer-Hartmann) or quadratic (where two or more "
+                "curves bracket a point: less interpolation bias)");
     tool.option("rho-min", settings.rho_min, "R", "search box of rho");
     tool.option("rho-max", settings.rho_max, "R", "search box of rho");
     tool.option("nu-min", settings.nu_min, "V", "search box of nu");
@@ -55,6 +57,8 @@ int main(int argc, char** argv)
         namespace sc = gran::scaling;
         gran::cli::require(ec.has_value() != fit_ec, "give exactly one of --ec EPS and --fit-ec");
         gran::cli::require(normalize == "mesh" || normalize == "none", "--normalize must be 'mesh' or 'none'");
+        gran::cli::require(local_fit == "line" || local_fit == "quadratic", "--local-fit must be 'line' or 'quadratic'");
+        options.quadratic = local_fit == "quadratic";
         gran::cli::require((bootstrap > 0) == !samples.empty(), "--bootstrap N and --samples FILE go together");
         gran::cli::require(bootstrap >= 0, "--bootstrap must not be negative");
         gran::cli::require(grid >= 3, "--grid must be at least 3");
@@ -83,6 +87,7 @@ int main(int argc, char** argv)
         sc::resolve_ec_range(problem, settings);
         sc::FitResult fit = sc::fit_collapse(problem, settings);
         std::vector<std::pair<std::string, std::string>> meta{{"y", y}, {"normalize", normalize}};
+        if (options.quadratic) meta.emplace_back("local-fit", local_fit);
         if (bootstrap > 0) {
             const sc::SampleTable st = sc::read_samples(gran::io::read_table(samples), y);
             sc::check_samples_match(st, raw);

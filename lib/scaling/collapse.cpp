@@ -80,7 +80,8 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
             const double x0 = X[i][j];
             // Weighted straight line through the bracketing points of the other curves,
             // in u = X - x0 so that its value at x0 is the intercept.
-            double W = 0, Wu = 0, Wuu = 0, Wy = 0, Wuy = 0;
+            double W = 0, Wu = 0, Wuu = 0, Wu3 = 0, Wu4 = 0, Wy = 0, Wuy = 0, Wuuy = 0;
+            int contributing = 0;
             for (std::size_t k = 0; k < nc; ++k) {
                 if (k == i || hi[k] < lo[k] + 2) continue;
                 const auto first = X[k].begin() + lo[k], last = X[k].begin() + hi[k];
@@ -90,19 +91,39 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                     if (X[k][hi[k] - 1] != x0) continue;
                     m = hi[k] - 1;
                 }
+                ++contributing;
                 for (std::size_t t = m - 1; t <= m; ++t) {
                     const double u = X[k][t] - x0, w = 1 / (m_curves[k].s[t] * m_curves[k].s[t]);
+                    const double yk = Y[k][t];
                     W += w;
                     Wu += w * u;
                     Wuu += w * u * u;
-                    Wy += w * Y[k][t];
-                    Wuy += w * u * Y[k][t];
+                    Wu3 += w * u * u * u;
+                    Wu4 += w * u * u * u * u;
+                    Wy += w * yk;
+                    Wuy += w * u * yk;
+                    Wuuy += w * u * u * yk;
                 }
             }
-            const double D = W * Wuu - Wu * Wu;
-            if (W == 0 || !(D > 0)) continue;
-            const double y_fit = (Wuu * Wy - Wu * Wuy) / D;
-            const double v_fit = Wuu / D;
+            if (contributing == 0) continue;
+            double y_fit = 0, v_fit = 0;
+            bool fitted = false;
+            if (m_options.quadratic && contributing >= 2) {
+                // Weighted parabola a + b u + c u^2; its value at u = 0 is a, with variance (M^-1)_00.
+                const double c00 = Wuu * Wu4 - Wu3 * Wu3, c01 = Wuu * Wu3 - Wu * Wu4, c02 = Wu * Wu3 - Wuu * Wuu;
+                const double det = W * c00 + Wu * c01 + Wuu * c02;
+                if (det > 1e-12 * W * Wuu * Wu4) {
+                    y_fit = (c00 * Wy + c01 * Wuy + c02 * Wuuy) / det;
+                    v_fit = c00 / det;
+                    fitted = true;
+                }
+            }
+            if (!fitted) {
+                const double D = W * Wuu - Wu * Wu;
+                if (!(D > 0)) continue;
+                y_fit = (Wuu * Wy - Wu * Wuy) / D;
+                v_fit = Wuu / D;
+            }
             const double s = m_curves[i].s[j];
             const double r = Y[i][j] - y_fit;
             sum += r * r / (s * s + v_fit);

@@ -21,6 +21,9 @@ struct CollapseOptions {
     double x_min = 0;       ///< points with x = L Delta^nu outside [x_min, x_max] are left out
     double x_max = std::numeric_limits<double>::infinity();
     double min_overlap = 0.5; ///< fraction of the admitted points that must be compared
+    /// Fit a weighted parabola instead of HH's straight line where two or more other
+    /// curves bracket a point (less interpolation bias when the errors are small).
+    bool quadratic = false;
 };
 
 /// The quality S and what it was computed from.

@@ -84,6 +84,26 @@ TEST_CASE("the quality vanishes at the planted exponents when the master curve i
     CHECK(problem.quality({0.5, 1.6, 0.05}).S > 1);
 }
 
+TEST_CASE("the quadratic local fit is exact for a master curve that is a parabola in log-log",
+          "[scaling][collapse]")
+{
+    // ln H = 0.3 (ln x)^2: HH's straight line leaves an interpolation error, the parabola
+    // through the bracketing points of two or more curves none (what remains comes from
+    // the points that only one other curve brackets, where the line is kept).
+    auto f = family(0.5, 1.5, 0.05, [](double x) { return std::exp(0.3 * std::log(x) * std::log(x)); });
+    CurveSet set = make_family(f);
+    CollapseOptions line, quad;
+    quad.quadratic = true;
+    Quality ql = CollapseProblem(set, line).quality({0.5, 1.5, 0.05});
+    Quality qq = CollapseProblem(set, quad).quality({0.5, 1.5, 0.05});
+    REQUIRE(ql.ok);
+    REQUIRE(qq.ok);
+    INFO("line " << ql.S << ", quadratic " << qq.S);
+    CHECK(ql.S > 1);
+    CHECK(qq.S < ql.S / 10);
+    CHECK(qq.npoints == ql.npoints);
+}
+
 TEST_CASE("the overlap safeguard rejects curves slid apart", "[scaling][collapse]")
 {
     auto f = family(0.5, 1.5, 0.05, shapes(0.5)[0].H);
