@@ -93,7 +93,7 @@ export ASAN_OPTIONS := exitcode=99:detect_leaks=0
 export UBSAN_OPTIONS := exitcode=98:print_stacktrace=1:halt_on_error=1
 
 TEST_THREADS ?= 2
-test: unit golden bad meta
+test: unit golden bad meta pipe-test
 unit: $(UNIT)
 	OMP_NUM_THREADS=$(TEST_THREADS) $(UNIT) --order decl
 test-slow: $(UNIT)
