@@ -21,11 +21,12 @@ missing() {
 mode=${1:---check-or-install}
 if [ "$mode" = --fuzz ]; then
     # Only for `make fuzz`: clang's libFuzzer and sanitizer runtimes.
-    command -v clang++ >/dev/null && compgen -G "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null && exit 0
+    command -v clang++ >/dev/null && compgen -G "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null \
+        && compgen -G "/usr/lib/llvm-*/lib/libomp.so" >/dev/null && exit 0
     if [ "$(id -u)" = 0 ]; then
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev >&2
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev libomp-dev >&2
     else
-        echo "deps: fuzzing needs: apt-get install clang libclang-rt-14-dev" >&2; exit 1
+        echo "deps: fuzzing needs: apt-get install clang libclang-rt-14-dev libomp-dev" >&2; exit 1
     fi
     exit 0
 fi
