@@ -37,8 +37,7 @@ int main(int argc, char** argv)
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E (saturated)", false);
     tool.option("normalize", normalize, "HOW", "mesh (divide by the mesh-scale value) or none");
     tool.option("min-overlap", options.min_overlap, "F", "fraction of the points that must be compared");
-    tool.option("local-fit", local_fit, "HOW", "line (Houdayer-Hartmann) or quadratic (where two or more "
-                "curves bracket a point: less interpolation bias)");
+    tool.option("local-fit", local_fit, "HOW", "line (Houdayer-Hartmann) or quadratic (less interpolation bias)");
     tool.option("rho-min", settings.rho_min, "R", "search box of rho");
     tool.option("rho-max", settings.rho_max, "R", "search box of rho");
     tool.option("nu-min", settings.nu_min, "V", "search box of nu");

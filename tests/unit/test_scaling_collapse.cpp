@@ -216,6 +216,39 @@ TEST_CASE("coverage of the curvature errors over 200 seeds, with and without fit
         }
 }
 
+TEST_CASE("an x window cannot be won by sliding a curve out of it", "[scaling][collapse]")
+{
+    auto f = family(0.5, 1.5, 0.05, shapes(0.5)[0].H);
+    CurveSet set = make_family(f);
+    CollapseOptions window;
+    window.x_min = 0.5;
+    window.x_max = 20;
+    CollapseProblem problem(set, window);
+    Quality truth = problem.quality({0.5, 1.5, 0.05});
+    REQUIRE(truth.ok);
+    CHECK(truth.admitted < set.point_count());
+    // With nu = 6 the curve nearest ec (Delta = 0.2) has x = L 0.2^6 <= 0.007 (L <= 102),
+    // wholly left of the window: rejected, whatever its S.
+    Quality slid = problem.quality({0.5, 6, 0.05});
+    CHECK_FALSE(slid.ok);
+}
+
+TEST_CASE("the fit does not depend on the number of threads", "[scaling][collapse]")
+{
+    auto f = family(0.5, 1.2, 0.05, shapes(0.5)[1].H);
+    gran::Random noise(4);
+    CurveSet set = make_family(f, &noise);
+    CollapseProblem problem(set, {});
+    FitSettings one, two;
+    one.fit_ec = two.fit_ec = true;
+    two.threads = 2;
+    FitResult a = fit_collapse(problem, one), b = fit_collapse(problem, two);
+    CHECK(a.p.rho == b.p.rho);
+    CHECK(a.p.nu == b.p.nu);
+    CHECK(a.p.ec == b.p.ec);
+    CHECK(a.err.ec == b.err.ec);
+}
+
 TEST_CASE("the fit does not depend on the order of the input rows", "[scaling][collapse]")
 {
     auto f = family(0.5, 1.2, 0.05, shapes(0.5)[2].H);
