@@ -65,6 +65,8 @@ int main(int argc, char** argv)
         gran::cli::require(settings.rho_max > settings.rho_min && settings.nu_max > settings.nu_min,
                            "empty search box for rho or nu");
         gran::cli::require(!fit_ec || ec_max == 0 || ec_max > ec_min, "--ec-max must be above --ec-min");
+        gran::cli::require(fit_ec || (ec_min == 0 && ec_max == 0), "--ec-min and --ec-max go with --fit-ec");
+        gran::cli::require_non_negative("x-min", options.x_min);
         gran::cli::require(options.min_overlap > 0 && options.min_overlap <= 1, "--min-overlap must be in (0, 1]");
         gran::cli::require_non_negative("min-delta", options.min_delta);
         settings.grid_rho = settings.grid_nu = grid;

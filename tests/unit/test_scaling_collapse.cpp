@@ -162,7 +162,7 @@ struct Coverage {
     double fraction(int d, int k) const { return static_cast<double>(in[d][k - 1]) / n; }
 };
 
-Coverage coverage_study(const Shape& shape, bool fit_ec, int seeds, double rel_err)
+Coverage coverage_study(const Shape& shape, bool fit_ec, int seeds, double rel_err, bool quadratic = false)
 {
     Coverage c;
     for (int seed = 1; seed <= seeds; ++seed) {
@@ -170,7 +170,9 @@ Coverage coverage_study(const Shape& shape, bool fit_ec, int seeds, double rel_e
         f.rel_err = rel_err;
         gran::Random random(seed);
         CurveSet set = make_family(f, &random);
-        CollapseProblem problem(set, {});
+        CollapseOptions options;
+        options.quadratic = quadratic;
+        CollapseProblem problem(set, options);
         FitSettings s;
         s.fit_ec = fit_ec;
         s.ec = 0.05;
@@ -276,4 +278,22 @@ TEST_CASE("the fit does not depend on the order of the input rows", "[scaling][c
     CHECK(a.p.ec == b.p.ec);
     CHECK(a.q.S == b.q.S);
     CHECK(a.err.nu == b.err.nu);
+}
+
+TEST_CASE("coverage of the curvature errors with the quadratic local fit", "[scaling][collapse][.][slow]")
+{
+    for (bool fit_ec : {false, true})
+        for (const auto& shape : shapes(0.5)) {
+            Coverage c = coverage_study(shape, fit_ec, 200, 0.03, true);
+            for (int d = 0; d < (fit_ec ? 3 : 2); ++d) {
+                WARN("quadratic, " << (fit_ec ? "fit ec, " : "fixed ec, ") << shape.name << ", "
+                                   << (d == 0 ? "rho" : d == 1 ? "nu" : "ec") << ": within 1/2/3 sigma "
+                                   << c.fraction(d, 1) << " " << c.fraction(d, 2) << " " << c.fraction(d, 3));
+                // Measured: rho 0.99-1, but nu 0.85-0.91 and ec 0.84-0.9 within 3 sigma: the
+                // parabola follows the noise, so these errors are too small (docs/scaling.md
+                // says to use the bootstrap with it). This guards against getting worse.
+                CHECK(c.fraction(d, 3) >= 0.8);
+                CHECK(c.fraction(d, 1) >= 0.45);
+            }
+        }
 }
