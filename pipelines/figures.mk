@@ -31,7 +31,8 @@ PIPE_FIG ?= figures/$(SCALE)
 #   P_SMALL_W P_BIG_W    the small window and the large one (fig2, band width)
 #   P_FIG7_WINDOWS       windows of the window-size study at eps_cs
 #   P_BIG_N P_BIG_SEED   the large sample of fig2 and fig7 (P_BIG_N empty: use s01)
-#   P_MAP_LEVEL          coarse-graining level of the ensemble maps (fig4, fig6, band)
+#   P_MAP_LEVEL          coarse-graining level of the ensemble maps (fig4, fig6; the
+#                        band width is measured one level finer)
 #   P_BIG_MAP_LEVEL      level of the large sample's maps (fig2)
 #   P_FIG3_EPS P_FIG3_W  fig3's window on the shipped 2 500-grain sample
 #   P_THREADS            threads per DEM job (make -j runs jobs side by side)
@@ -171,7 +172,7 @@ $(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_O)/samples/%.info))
 
 # --- pass 2: windows ---------------------------------------------------------
 # $(call p_window,SAMPLE,STAGE,W): the triangle table of one window, then its
-# coarse-grained table, its null-test table, and a map (level $4).
+# coarse-grained table, its null-test table, and a map at level $4 (MAP-kK.txt).
 define p_window
 $(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
 	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_O)/samples/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) $(P_DEM)
@@ -181,7 +182,7 @@ $(P_O)/cg/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg
 $(P_O)/null/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) --shuffle $(P_SHUFFLE_SEED) $$< -o $$@
-$(P_O)/map/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
+$(P_O)/map/$1/$2-w$3-k$4.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) --map-level $4 --map $$@ $$< -o $$@.cg
 	rm -f $$@.cg
@@ -190,9 +191,10 @@ endef
 P_WIN_SET := $(sort $(foreach s,$(P_SAMPLES),$(addprefix $s/,$(P_DIV_WINS) $(P_SHEAR_WINS))) \
     $(addprefix $(P_MAP_SAMPLE)/,cv-w$(P_SMALL_W) cs-w$(P_SMALL_W)) \
     $(foreach s,$(P_FIG7_SAMPLES),$(addprefix $s/,$(P_FIG7_WINS))) $(addprefix $(P_BIG)/,$(P_FIG2_WINS)))
-p_level = $(if $(filter big,$1),$(P_BIG_MAP_LEVEL),$(P_MAP_LEVEL))
+p_level = $(if $(filter cs-w$(P_BIG_W),$2),$(call p_band_level,$1),$(if $(filter big,$1),$(P_BIG_MAP_LEVEL),$(P_MAP_LEVEL)))
+p_band_level = $(shell echo $$(( $(if $(filter big,$1),$(P_BIG_MAP_LEVEL),$(P_MAP_LEVEL)) + 1 )))
 p_win_words = $(subst /, ,$(subst -w, ,$1))
-$(foreach t,$(P_WIN_SET),$(eval $(call p_window,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t)),$(word 3,$(call p_win_words,$t)),$(call p_level,$(word 1,$(call p_win_words,$t))))))
+$(foreach t,$(P_WIN_SET),$(eval $(call p_window,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t)),$(word 3,$(call p_win_words,$t)),$(call p_level,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t))-w$(word 3,$(call p_win_words,$t))))))
 
 # Ensemble means of one window over samples, tagged with the stage's eps1.
 # $(call p_mean,KIND,WIN,SAMPLES) with KIND cg or null
@@ -233,8 +235,8 @@ $(P_O)/stages-cs.stamp: $(call p_deps,$(P_O)/shear/collapse.txt)
 	touch $@
 $(P_O)/stages/cs: | $(P_O)/stages-cs.stamp
 	bash pipelines/stage_cs.sh $(P_O)/stages $(P_O)/shear/collapse.txt
-$(P_O)/band.txt: $(call p_deps,$(P_FIG7_SAMPLES:%=$(P_O)/map/%/cs-w$(P_BIG_W).txt)) pipelines/band.awk
-	for f in $(filter %.txt,$(P_IN)); do awk -v level=$(call p_level,$(firstword $(P_FIG7_SAMPLES))) -f pipelines/band.awk $$f; done > $@.tmp && mv $@.tmp $@
+$(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$(P_BIG_W)-k$(call p_band_level,$s).txt)) pipelines/band.awk
+	for f in $(filter %.txt,$(P_IN)); do awk -v level=$(call p_band_level,$(firstword $(P_FIG7_SAMPLES))) -f pipelines/band.awk $$f; done > $@.tmp && mv $@.tmp $@
 
 # --- figures -----------------------------------------------------------------
 # Every figure: figures/SCALE/figN.png and a vector copy figN.pdf, from gnuplot.
@@ -248,7 +250,7 @@ P_FIG1_IN := $(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt $(P_STAGE_FILES)
 $(P_F)/fig1.png $(P_F)/fig1.pdf &: $(call p_deps,$(P_FIG1_IN)) pipelines/fig1.gp pipelines/common.gp
 	bash $(P_GP) fig1 $(P_O) $(P_F) "$(P_DIV_STAGES)" "$(P_SHEAR_STAGES)" $(P_BIG_W)
 
-P_FIG2_IN := $(P_FIG2_WINS:%=$(P_O)/map/$(P_BIG)/%.txt)
+P_FIG2_IN := $(P_FIG2_WINS:%=$(P_O)/map/$(P_BIG)/%-k$(call p_level,$(P_BIG)).txt)
 $(P_F)/fig2.png $(P_F)/fig2.pdf &: $(call p_deps,$(P_FIG2_IN)) pipelines/fig2.gp pipelines/common.gp pipelines/map.awk
 	bash $(P_GP) fig2 $(P_O) $(P_F) $(P_BIG_MAP_LEVEL) $(P_BIG_W) $(P_FIG2_IN)
 
@@ -267,7 +269,7 @@ $(P_O)/fig3/cg.txt: $(call p_deps,$(P_O)/fig3/disp.txt) | $(call P_T,grad cg)
 $(P_F)/fig3.png $(P_F)/fig3.pdf &: $(call p_deps,$(P_O)/fig3/disp.txt $(P_O)/fig3/cg.txt) pipelines/fig3.gp pipelines/common.gp
 	bash $(P_GP) fig3 $(P_O) $(P_F)
 
-P_FIG4_IN := $(P_DIV_MEANS) $(P_O)/curves/mean.txt $(P_O)/map/$(P_MAP_SAMPLE)/cv-w$(P_SMALL_W).txt $(P_O)/dmax.txt
+P_FIG4_IN := $(P_DIV_MEANS) $(P_O)/curves/mean.txt $(P_O)/map/$(P_MAP_SAMPLE)/cv-w$(P_SMALL_W)-k$(P_MAP_LEVEL).txt $(P_O)/dmax.txt
 $(P_F)/fig4.png $(P_F)/fig4.pdf &: $(call p_deps,$(P_FIG4_IN)) pipelines/fig4.gp pipelines/common.gp pipelines/norm.awk pipelines/map.awk
 	bash $(P_GP) fig4 $(P_O) $(P_F) $(P_MAP_LEVEL) "$(P_DIV_DELTAS)" $(P_FIG4_IN)
 
@@ -276,7 +278,7 @@ $(P_F)/fig5.png $(P_F)/fig5.pdf &: $(call p_deps,$(P_FIG5_IN)) pipelines/fig5.gp
 	bash $(P_GP) fig5 $(P_O) $(P_F) div
 
 P_FIG6_IN := $(P_SHEAR_MEANS) $(P_O)/shear/collapse.txt $(P_O)/shear/collapsed.txt $(P_O)/shear/saturation.txt \
-    $(P_O)/map/$(P_MAP_SAMPLE)/cs-w$(P_SMALL_W).txt $(P_O)/dmax.txt
+    $(P_O)/map/$(P_MAP_SAMPLE)/cs-w$(P_SMALL_W)-k$(P_MAP_LEVEL).txt $(P_O)/dmax.txt
 $(P_F)/fig6.png $(P_F)/fig6.pdf &: $(call p_deps,$(P_FIG6_IN)) pipelines/fig6.gp pipelines/common.gp pipelines/norm.awk pipelines/map.awk
 	bash $(P_GP) fig6 $(P_O) $(P_F) $(P_MAP_LEVEL) "$(P_SHEAR_DELTAS)" $(P_FIG6_IN)
 

@@ -5,7 +5,7 @@
 set -euo pipefail
 peaks=$1 div=$2 shear=$3 sat=$4 band=$5 dmax=$6
 row() { # row KEY FILE PARAM: value and err of PARAM's line
-    awk -v k="$1" -v p="$3" '$1 == p { print k, $2, $3; found = 1 } END { exit !found }' "$2" ||
+    awk -v k="$1" -v p="$3" '$1 == p { printf "%s %.6g %.3g\n", k, $2, $3; found = 1 } END { exit !found }' "$2" ||
         { echo "summary.sh: $2: no '$3' row" >&2; exit 1; }
 }
 d=$(cat "$dmax")
