@@ -2,8 +2,9 @@
 # the band is one standard error), eps_cv and the peak marked, and the stages of
 # the later figures: divergence stages (circles), shear stages (triangles), the
 # three large windows of fig2 (shaded).
-set multiplot layout 2,1 margins 0.1,0.97,0.08,0.97 spacing 0,0.04
+set multiplot layout 2,1 margins 0.12,0.97,0.08,0.97 spacing 0,0.04
 set xrange [0:*]
+set autoscale xfixmax
 unset xlabel
 set format x ''
 set ylabel 'τ = (σ_1 − σ_3)/σ_3'

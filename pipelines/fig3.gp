@@ -34,5 +34,5 @@ set ylabel 'coarse-grained mean'
 set title 'the same window at every level (mesh: W = 0)' font ',10'
 plot dir.'/cg.dat' u 3:4 w lp pt 7 lc rgb '#1b7837' title '⟨|δε_v|⟩', \
      '' u 3:5 w lp pt 5 lc rgb '#b2182b' title '⟨δγ⟩', \
-     '' u 3:5:(sprintf('%d', $1)) w labels offset 0,1 font ',8' notitle
+     '' u 3:5:($1 < 0 ? 'mesh' : sprintf('k = %d', $1)) w labels offset 0,1 font ',8' notitle
 unset multiplot
