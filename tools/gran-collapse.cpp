@@ -37,8 +37,7 @@ int main(int argc, char** argv)
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E (saturated)", false);
     tool.option("normalize", normalize, "HOW", "mesh (divide by the mesh-scale value) or none");
     tool.option("min-overlap", options.min_overlap, "F", "fraction of the points that must be compared");
-    tool.option("local-fit", local_fit, "HOW", "line (Houdayer-Hartmann) or quadratic (where two or more "
-                "curves bracket a point: less interpolation bias)");
+    tool.option("local-fit", local_fit, "HOW", "line (Houdayer-Hartmann) or quadratic (less interpolation bias)");
     tool.option("rho-min", settings.rho_min, "R", "search box of rho");
     tool.option("rho-max", settings.rho_max, "R", "search box of rho");
     tool.option("nu-min", settings.nu_min, "V", "search box of nu");
@@ -66,6 +65,8 @@ int main(int argc, char** argv)
         gran::cli::require(settings.rho_max > settings.rho_min && settings.nu_max > settings.nu_min,
                            "empty search box for rho or nu");
         gran::cli::require(!fit_ec || ec_max == 0 || ec_max > ec_min, "--ec-max must be above --ec-min");
+        gran::cli::require(fit_ec || (ec_min == 0 && ec_max == 0), "--ec-min and --ec-max go with --fit-ec");
+        gran::cli::require_non_negative("x-min", options.x_min);
         gran::cli::require(options.min_overlap > 0 && options.min_overlap <= 1, "--min-overlap must be in (0, 1]");
         gran::cli::require_non_negative("min-delta", options.min_delta);
         settings.grid_rho = settings.grid_nu = grid;
