@@ -205,9 +205,15 @@ TriangleField triangles_from_table(const io::Table& t)
         f.area[r] = row[ca];
         f.grad[r] = {row[g0], row[g1], row[g2], row[g3]};
         if (ids) {
-            f.i[r] = static_cast<std::int64_t>(row[*ci]);
-            f.j[r] = static_cast<std::int64_t>(row[*cj]);
-            f.k[r] = static_cast<std::int64_t>(row[*ck]);
+            auto id = [&](std::size_t c) {
+                const double v = row[c];
+                if (v != std::floor(v) || std::abs(v) > 9007199254740992.0)
+                    throw InputError(t.source, t.row_line[r], "vertex id '" + t.columns[c] + "' is not an integer");
+                return static_cast<std::int64_t>(v);
+            };
+            f.i[r] = id(*ci);
+            f.j[r] = id(*cj);
+            f.k[r] = id(*ck);
         }
         if (f.has_vertices)
             for (int a = 0; a < 6; ++a) f.vertices[6 * r + a] = row[vc[a]];

@@ -95,6 +95,9 @@ std::vector<PeriodicTriangle> periodic_delaunay(const std::vector<double>& x, co
     std::vector<std::pair<Point, Copy>> points;
     for (int attempt = 1;; ++attempt) {
         const bool final_margin = margin >= diagonal;
+        const double copies = (2 * std::ceil(margin / LX) + 1) * (2 * std::ceil(margin / LY) + 1);
+        // Only a cell elongated far beyond any use (aspect ratio ~10^4 with few points) gets here.
+        if (copies > 1e5) throw Failure("the cell is too elongated for so few points: cannot triangulate");
         const int kx = static_cast<int>(std::ceil(margin / LX)), ky = static_cast<int>(std::ceil(margin / LY));
         points.clear();
         points.reserve(n + n / 4 + 64);
