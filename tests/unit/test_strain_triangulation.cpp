@@ -47,7 +47,7 @@ void require_periodic_triangulation(const Points& p, const std::vector<PeriodicT
 {
     const std::size_t n = p.x.size();
     REQUIRE(tris.size() == 2 * n);
-    double total = 0;
+    long double total = 0; // long double: naive double summation of 10^5 areas drifts by ~1e-12
     // Directed edge (a, b, shift of b relative to a) -> count.
     std::map<std::tuple<std::uint32_t, std::uint32_t, int, int>, int> edges;
     for (const auto& t : tris) {
@@ -59,8 +59,8 @@ void require_periodic_triangulation(const Points& p, const std::vector<PeriodicT
             edges[{t.v[k], t.v[l], t.nx[l] - t.nx[k], t.ny[l] - t.ny[k]}] += 1;
         }
     }
-    // Summation of 2N positive areas: relative rounding well below 1e-12.
-    REQUIRE(total == Approx(p.box.area()).epsilon(1e-12));
+    // Each area carries rounding of ~1e-14 relative (coordinates ~ the cell size).
+    REQUIRE(static_cast<double>(total) == Approx(p.box.area()).epsilon(1e-12));
     REQUIRE(edges.size() == 6 * n); // 3N periodic edges, each once in each direction
     for (const auto& [e, count] : edges) {
         REQUIRE(count == 1);
@@ -317,4 +317,18 @@ TEST_CASE("nearly coincident points triangulate with tiny but valid triangles", 
     p.add(p.x[3] + 1e-9, p.y[3]);          // a near-duplicate, 1e-10 of the cell away
     p.add(p.x[5] + 1e-11, p.y[5] - 1e-11); // three steps of the snapping grid (3.6e-12 here)
     require_periodic_triangulation(p, strain::periodic_delaunay(p.x, p.y, p.box));
+}
+
+TEST_CASE("a 45 000-point random set and a 200 x 200 square lattice triangulate exactly", "[strain][triangulation][.][slow]")
+{
+    Random rng(23);
+    Points p;
+    p.box = {-211.3, 236.9, 17.25, 447.5};
+    for (int i = 0; i < 45000; ++i) p.add(rng.uniform(p.box.xlo, p.box.xhi), rng.uniform(p.box.ylo, p.box.yhi));
+    require_periodic_triangulation(p, strain::periodic_delaunay(p.x, p.y, p.box));
+    Points q;
+    q.box = {0.1, 0.1 + 200 * 1.1, 0.3, 0.3 + 200 * 1.1};
+    for (int i = 0; i < 200; ++i)
+        for (int j = 0; j < 200; ++j) q.add(0.1 + (i + 0.5) * 1.1, 0.3 + (j + 0.5) * 1.1);
+    require_periodic_triangulation(q, strain::periodic_delaunay(q.x, q.y, q.box));
 }
