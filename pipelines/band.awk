@@ -1,7 +1,8 @@
 # Shear-band width from a gran-cg map (cx cy L div shear at one level). In a
 # periodic cell a straight band follows a lattice direction: the coordinate
 # s = frac(p (x - x0)/Lx + q (y - y0)/Ly) is constant along it for some small
-# integers (p, q). For each candidate (p, q) the map's shear is averaged in bins of
+# integers (p, q). For each candidate (p, q) (those of a biaxial band, between about
+# 27 and 63 degrees from the axes) the map's shear is averaged in bins of
 # s (twice as many as the map has cells per side); the direction whose profile has
 # the largest variance is the band's. Its width is the full width at half maximum
 # of the profile's peak above the median (linear interpolation at the edges),
@@ -35,7 +36,9 @@ END {
     if (lx == "") { lx = (xmax - xmin) * nc / (nc - 1); ly = (ymax - ymin) * nc / (nc - 1) }
     if (!haveo) { x0 = xmin - lx / nc / 2; y0 = ymin - ly / nc / 2 }
     nb = 2 * nc
-    np = split("1 1 1 1 0 1 2 1 2", P, " "); split("1 -1 0 2 1 -2 1 3 -1", Q, " ")
+    # Directions a biaxial shear band can take: about 45 degrees from the axes,
+    # (1, +-1), or steeper and shallower, (1, +-2) and (2, +-1).
+    np = split("1 1 1 1 2 2", P, " "); split("1 -1 2 -2 1 -1", Q, " ")
     best = -1
     for (d = 1; d <= np; d++) {
         for (b = 0; b < nb; b++) { sum[b] = 0; cnt[b] = 0 }
