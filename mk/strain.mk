@@ -26,3 +26,12 @@ bench-analysis: tools $(ANALYSIS_GEN) $(ANALYSIS_STAGES)
 	bash bench/analysis.sh $(BIN) $(B)/bench build/bench-analysis > bench/results/analysis.txt.tmp
 	mv bench/results/analysis.txt.tmp bench/results/analysis.txt
 	@cat bench/results/analysis.txt
+
+# A real pair from the DEM engine (200 grains, eps1 = 0.002, window 1e-4), shipped as
+# data_samples/strain/biax_{a,b}.gran: `make strain-biaxial-sample` regenerates it.
+.PHONY: strain-biaxial-sample
+strain-biaxial-sample: tools
+	@tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
+	$(BIN)/gran-prepare -n 200 --seed 5 -o $$tmp/p.gran -q && \
+	$(BIN)/gran-biaxial $$tmp/p.gran --until 0.0021 --curve $$tmp/curve.txt --snap-at 0.002 --window 1e-4 --snap-dir $$tmp -q && \
+	cp $$tmp/0.002_a.gran data_samples/strain/biax_a.gran && cp $$tmp/0.002_b.gran data_samples/strain/biax_b.gran
