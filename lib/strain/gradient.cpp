@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "io/table_parallel.hpp"
 
 namespace gran::strain {
 
@@ -89,7 +90,15 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
             r.vert[5] = oy + e2.y;
         }
     }
-    std::sort(rows.begin(), rows.end(), [](const Row& p, const Row& q) {
+    // Sort small keys rather than the rows themselves, then gather.
+    struct Key {
+        std::int64_t i, j, k;
+        double cx, cy;
+        std::size_t row;
+    };
+    std::vector<Key> keys(nt);
+    for (std::size_t t = 0; t < nt; ++t) keys[t] = {rows[t].i, rows[t].j, rows[t].k, rows[t].cx, rows[t].cy, t};
+    std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
         return std::tie(p.i, p.j, p.k, p.cx, p.cy) < std::tie(q.i, q.j, q.k, q.cx, q.cy);
     });
     TriangleField f;
@@ -105,7 +114,7 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
     f.grad.resize(nt);
     if (with_vertices) f.vertices.resize(6 * nt);
     for (std::size_t t = 0; t < nt; ++t) {
-        const Row& r = rows[t];
+        const Row& r = rows[keys[t].row];
         f.i[t] = r.i;
         f.j[t] = r.j;
         f.k[t] = r.k;
@@ -124,7 +133,7 @@ TriangleField triangulate_gradients(const DisplacementField& d, bool with_vertic
     return triangle_gradients(d, tris, with_vertices);
 }
 
-void write_triangles(std::ostream& out, const TriangleField& f)
+void write_triangles(std::ostream& out, const TriangleField& f, int threads)
 {
     std::vector<std::string> cols{"i", "j", "k", "cx", "cy", "area", "dudx", "dudy", "dvdx", "dvdy"};
     if (f.has_vertices)
@@ -134,9 +143,9 @@ void write_triangles(std::ostream& out, const TriangleField& f)
     w.meta("cell2", std::vector<double>{f.box2.lx(), f.box2.ly()});
     w.meta("origin", std::vector<double>{f.box.xlo, f.box.ylo});
     w.meta("origin2", std::vector<double>{f.box2.xlo, f.box2.ylo});
-    double row[16];
+    w.finish();
     const bool ids = f.i.size() == f.size();
-    for (std::size_t t = 0; t < f.size(); ++t) {
+    io::write_rows_parallel(out, cols, f.size(), [&](std::size_t t, double* row) {
         row[0] = ids ? static_cast<double>(f.i[t]) : 0;
         row[1] = ids ? static_cast<double>(f.j[t]) : 0;
         row[2] = ids ? static_cast<double>(f.k[t]) : 0;
@@ -148,9 +157,7 @@ void write_triangles(std::ostream& out, const TriangleField& f)
         row[8] = f.grad[t].dvdx;
         row[9] = f.grad[t].dvdy;
         if (f.has_vertices) std::copy(f.vertices.begin() + 6 * t, f.vertices.begin() + 6 * t + 6, row + 10);
-        w.row(row);
-    }
-    w.finish();
+    }, threads);
 }
 
 TriangleField triangles_from_table(const io::Table& t)
@@ -198,9 +205,15 @@ TriangleField triangles_from_table(const io::Table& t)
         f.area[r] = row[ca];
         f.grad[r] = {row[g0], row[g1], row[g2], row[g3]};
         if (ids) {
-            f.i[r] = static_cast<std::int64_t>(row[*ci]);
-            f.j[r] = static_cast<std::int64_t>(row[*cj]);
-            f.k[r] = static_cast<std::int64_t>(row[*ck]);
+            auto id = [&](std::size_t c) {
+                const double v = row[c];
+                if (v != std::floor(v) || std::abs(v) > 9007199254740992.0)
+                    throw InputError(t.source, t.row_line[r], "vertex id '" + t.columns[c] + "' is not an integer");
+                return static_cast<std::int64_t>(v);
+            };
+            f.i[r] = id(*ci);
+            f.j[r] = id(*cj);
+            f.k[r] = id(*ck);
         }
         if (f.has_vertices)
             for (int a = 0; a < 6; ++a) f.vertices[6 * r + a] = row[vc[a]];
@@ -208,6 +221,9 @@ TriangleField triangles_from_table(const io::Table& t)
     return f;
 }
 
-TriangleField read_triangles(const std::string& path) { return triangles_from_table(io::read_table(path)); }
+TriangleField read_triangles(const std::string& path, int threads)
+{
+    return triangles_from_table(io::read_table_parallel(path, threads));
+}
 
 } // namespace gran::strain
