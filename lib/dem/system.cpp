@@ -18,7 +18,7 @@ namespace {
 // number of threads.
 constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
-constexpr int nvals = 8;
+constexpr int nvals = 10;
 constexpr int lanes = 8; // partial sums per pair block (fixed: part of the summation order)
 // Below this many grains the threads cost more than they bring (and spin-waiting threads
 // on a busy machine cost a lot): run serially. Results are the same either way.
@@ -463,7 +463,7 @@ void System::compute_forces(int stage)
                     FLAG[k] = static_cast<std::uint8_t>(ofl[l]);
                 }
             }
-            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0;
+            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0, bad_ratio = 0;
             double nc = 0, ns = 0;
             for (int l = 0; l < lanes; ++l) {
                 sxx += acc_xx[l]; syy += acc_yy[l]; sxy += acc_xy[l]; el += acc_el[l]; sfn += acc_fn[l];
@@ -475,11 +475,14 @@ void System::compute_forces(int stage)
                     const std::int32_t i = PI[k], j = PJ[k];
                     const double dx = wrap_half(SX[j] - SX[i]) * Lx, dy = wrap_half(SY[j] - SY[i]) * Ly;
                     const double d = A[i] + A[j] - std::sqrt(dx * dx + dy * dy);
-                    if (!(d <= lim * std::min(A[i], A[j]))) bad = static_cast<double>(k);
+                    if (!(d <= lim * std::min(A[i], A[j]))) {
+                        bad = static_cast<double>(k);
+                        bad_ratio = d / std::min(A[i], A[j]);
+                    }
                 }
             double* o = bp + b * nvals;
             o[0] = sxx; o[1] = syy; o[2] = sxy; o[3] = el; o[4] = sfn;
-            o[5] = nc; o[6] = ns; o[7] = bad;
+            o[5] = nc; o[6] = ns; o[7] = bad; o[8] = bad_ratio;
         }
         // Per grain, in a fixed order: pairs where it is first (contiguous), then where it is second.
         const std::int32_t* FIRST = m_first.data();
@@ -540,13 +543,16 @@ void System::compute_forces(int stage)
         }
     }
     Observables o;
-    double bad_pair = -1, bad_grain = -1;
+    double bad_pair = -1, bad_grain = -1, bad_ratio = 0;
     for (std::size_t b = 0; b < nbp; ++b) {
         const double* v = bp + b * nvals;
         o.sxx_c += v[0]; o.syy_c += v[1]; o.sxy_c += v[2]; o.elastic += v[3]; o.sum_fn += v[4];
         o.contacts += static_cast<std::int64_t>(v[5]);
         o.sliding += static_cast<std::int64_t>(v[6]);
-        if (v[7] >= 0 && bad_pair < 0) bad_pair = v[7];
+        if (v[7] >= 0 && bad_pair < 0) {
+            bad_pair = v[7];
+            bad_ratio = v[8];
+        }
     }
     double kxx = 0, kyy = 0, kxy = 0, ke = 0;
     for (std::size_t b = 0; b < nbg; ++b) {
@@ -559,13 +565,10 @@ void System::compute_forces(int stage)
         fail_instability("the force on grain " + std::to_string(id[i]) + " is not finite");
     }
     if (bad_pair >= 0) {
+        // Positions were already corrected in the fused pass: report the overlap as measured.
         std::size_t k = static_cast<std::size_t>(bad_pair);
-        const std::int32_t i = pi[k], j = pj[k];
-        double dx = wrap_half(sx[j] - sx[i]) * Lx, dy = wrap_half(sy[j] - sy[i]) * Ly;
-        double delta = a[i] + a[j] - std::sqrt(dx * dx + dy * dy);
-        fail_instability("grains " + std::to_string(id[i]) + " and " + std::to_string(id[j]) +
-                         " overlap by " + number(delta / std::min(a[i], a[j])) +
-                         " of the smaller radius (limit " + number(lim) + ")");
+        fail_instability("grains " + std::to_string(id[pi[k]]) + " and " + std::to_string(id[pj[k]]) +
+                         " overlap by " + number(bad_ratio) + " of the smaller radius (limit " + number(lim) + ")");
     }
     const double area = Lx * Ly;
     o.sxx_c /= area;
