@@ -186,6 +186,7 @@ TriangleField triangles_from_table(const io::Table& t)
         else f.has_vertices = false;
     }
     const std::size_t n = t.rows();
+    if (n == 0) throw InputError(t.source, 0, "no triangles");
     f.cx.resize(n);
     f.cy.resize(n);
     f.area.resize(n);
