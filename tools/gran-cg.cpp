@@ -32,7 +32,8 @@ int main(int argc, char** argv)
         "scale: every triangle its own cell (zero-area triangles left out). Then level 0 (the\n"
         "whole cell, W = Lx), 1, 2, ... A column is written only for each field asked.\n"
         "Map columns (--map): cx cy L div absdiv shear, one row per non-empty cell (x fastest):\n"
-        "cx cy the cell centre, div signed, absdiv = |div|; '# cellsize Wx Wy' and '# level K'.");
+        "cx cy the cell centre, div signed, absdiv = |div|; '# cellsize Wx Wy' and '# level K'.\n"
+        "--threads 0 (the default): one per core, for parsing the table.");
     tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
     tool.example("gran-cg triangles.txt --fields shear --map-level 5 --map shear_map.txt -o scales.txt");
     return tool.run(argc, argv, [&] {

@@ -25,7 +25,8 @@ int main(int argc, char** argv)
         "Output columns: id x y u v r, rows sorted by id. x y: the position at t1 wrapped into\n"
         "A's box; u v: the displacement of that copy (an image at (x, y) + h1*n moves by\n"
         "(u, v) + (h2 - h1)*n, h the diagonal cell matrix); r: the radius. Metadata:\n"
-        "'# cell Lx Ly' and '# origin xlo ylo' (A's box), '# cell2' and '# origin2' (B's box).");
+        "'# cell Lx Ly' and '# origin xlo ylo' (A's box), '# cell2' and '# origin2' (B's box).\n"
+        "--threads 0 (the default): one per core, for formatting the table.");
     tool.example("gran-diff snap_0.gran snap_1.gran | gran-grad | gran-cg");
     tool.example("gran-diff a.dump b.dump -o displacements.txt");
     return tool.run(argc, argv, [&] {

@@ -33,7 +33,8 @@ int main(int argc, char** argv)
         "(the true shear invariant; a minus sign in the second square would measure rotation).\n"
         "Degenerate triangles (|2*area| <= 1e-12 * longest edge^2) get area |2*area|/2 and the\n"
         "least-squares gradient along their longest edge: never NaN. Points closer than\n"
-        "2^-42 of the cell are refused (exit 1).");
+        "2^-42 of the cell are refused (exit 1). --threads 0 (the default): one per core, for\n"
+        "parsing and formatting the tables.");
     tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
     tool.example("gran-grad a.dump b.dump -o triangles.txt");
     return tool.run(argc, argv, [&] {
