@@ -63,7 +63,7 @@ P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
 P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 P_MAP_LEVEL := 5
 P_BIG_MAP_LEVEL := 5
-P_THREADS := 2
+P_THREADS := 1
 else ifeq ($(SCALE),tiny)
 # The end-to-end test (pipelines/test.mk): seconds, not physics.
 P_NSAMP := 2
