@@ -10,7 +10,7 @@ set key top left title sprintf("ρ_v = %.3g ± %.2g,  ν_v = %.3g ± %.2g\nε_c 
 set xlabel 'L Δ^{ν_v}'
 set ylabel '⟨|δε_v|⟩ L^{ρ_v}'
 set title 'collapse of the divergence curves' font ',10'
-plot for [i=0:nb-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nb > 1 ? i/(nb-1.0) : 0) \
+plot for [i=0:nb-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nb > 1 ? 0.85*i/(nb-1.0) : 0) \
      title (word(du, i + 1) eq '1' ? sprintf('Δ = %.2g', real(word(dl, i + 1))) : ''), \
      for [i=0:nb-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? NaN : $4):5 w yerrorlines pt 6 ps 0.6 dt 2 lc rgb '#888888' \
      title (word(du, i + 1) eq '1' ? '' : sprintf('Δ = %.2g, not fitted', real(word(dl, i + 1))))

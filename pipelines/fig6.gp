@@ -14,7 +14,7 @@ set ylabel '⟨δγ⟩(L) / ⟨δγ⟩_{mesh}'
 set title '(a) shear across scales' font ',10'
 issat(i) = real(word(eps, i + 1)) >= sat
 plot for [i=0:nb-1] dir.'/norm.dat' index i u 1:(issat(i) ? NaN : $2):3 w yerrorlines pt 7 ps 0.6 \
-     lc palette frac (nb > 1 ? i/(nb-1.0) : 0) title (issat(i) ? '' : sprintf('Δ_{peak} = %s', word(deltas, i + 1))), \
+     lc palette frac (nb > 1 ? 0.85*i/(nb-1.0) : 0) title (issat(i) ? '' : sprintf('Δ_{peak} = %s', word(deltas, i + 1))), \
      for [i=0:nb-1] dir.'/norm.dat' index i u 1:(issat(i) ? $2 : NaN):3 w yerrorlines pt 6 ps 0.6 dt 2 \
      lc rgb '#888888' title (issat(i) ? sprintf('Δ_{peak} = %s, past saturation', word(deltas, i + 1)) : '')
 stats dir.'/collapsed.dat' nooutput
@@ -23,7 +23,7 @@ set xlabel 'L Δ^{ν_s}'
 set ylabel '⟨δγ⟩ L^{ρ_s}'
 set title '(b) collapse of the unsaturated curves' font ',10'
 set key top left title sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g", rho, rhoe, nu, nue, ec, ece) font ',8'
-plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? i/(nc-1.0) : 0) \
+plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? 0.85*i/(nc-1.0) : 0) \
      title (word(du, i + 1) eq '1' ? sprintf('Δ = %.2g', real(word(dl, i + 1))) : ''), \
      for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? NaN : $4):5 w yerrorlines pt 6 ps 0.6 dt 2 lc rgb '#888888' \
      title (word(du, i + 1) eq '1' ? '' : sprintf('Δ = %.2g, not fitted', real(word(dl, i + 1))))
