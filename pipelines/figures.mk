@@ -197,15 +197,24 @@ p_win_words = $(subst /, ,$(subst -w, ,$1))
 $(foreach t,$(P_WIN_SET),$(eval $(call p_window,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t)),$(word 3,$(call p_win_words,$t)),$(call p_level,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t))-w$(word 3,$(call p_win_words,$t))))))
 
 # Ensemble means of one window over samples, tagged with the stage's eps1.
-# $(call p_mean,KIND,WIN,SAMPLES) with KIND cg or null
+# $(call p_mean,KIND,WIN,SAMPLES) with KIND cg or null. A single sample (the
+# 45 000-grain one of fig7, the paper1 scale) has no ensemble error: its table is
+# only reshaped (errors 0), which plots but cannot weight a collapse fit.
 define p_mean
 $(P_O)/mean/$1/$2.txt: $(call p_deps,$(foreach s,$3,$(P_O)/$1/$s/$2.txt) $(P_O)/stages/$(firstword $(subst -w, ,$2))) | $(call P_T,mean)
 	@mkdir -p $$(@D)
-	$(BIN)/gran-mean $(foreach s,$3,$(P_O)/$1/$s/$2.txt) --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) -o $$@
+	$(if $(word 2,$3),$(BIN)/gran-mean $(foreach s,$3,$(P_O)/$1/$s/$2.txt) --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) -o $$@,\
+	awk -v tag=eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) -f pipelines/one_mean.awk $(P_O)/$1/$3/$2.txt > $$@.tmp && mv $$@.tmp $$@)
 endef
 $(foreach k,cg null,$(foreach w,$(P_DIV_WINS) $(P_SHEAR_WINS),$(eval $(call p_mean,$k,$w,$(P_SAMPLES)))))
 $(foreach w,$(P_FIG7_WINS),$(eval $(call p_mean,cg,$w,$(P_FIG7_SAMPLES))))
 p_means = $(foreach w,$2,$(P_O)/mean/$1/$w.txt)
+
+# Every window that does not wait for the shear fit, with its tables and maps, and
+# the curves: one sample through both passes (make SCALE=paper1 pipe-windows).
+.PHONY: pipe-windows
+P_PASS2 := $(foreach t,$(P_WIN_SET),$(if $(findstring /cs-w,$t),,$t))
+pipe-windows: $(P_CURVES) $(foreach t,$(P_PASS2),$(P_O)/cg/$t.txt $(P_O)/null/$t.txt)
 
 # --- scaling analysis ----------------------------------------------------------
 P_DIV_MEANS := $(call p_means,cg,$(P_DIV_WINS))

@@ -62,6 +62,14 @@ if grep -qx "max_eps 0.0035" "$tmp/sat.txt" && grep -qx "saturated_from 0.004" "
     ok "saturation: from the 4th stage, Lsat = 9.1"
 else bad "saturation: $(tr '\n' ' ' < "$tmp/sat.txt")"; fi
 
+# A single sample's mean table (one_mean.awk) is gran-mean's mean of two copies of
+# it: the same values, zero errors (only n differs).
+printf '# cell 10 10\n# level W L ncells div shear\n-1 0 1 200 0.5 0.7\n0 10 10 1 0.1 0.2\n1 5 5 4 0.2 0.3\n' > "$tmp/cg.txt"
+awk -v tag=eps1=0.004 -f "$P/one_mean.awk" "$tmp/cg.txt" | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/one.txt"
+"$bin/gran-mean" "$tmp/cg.txt" "$tmp/cg.txt" --tag eps1=0.004 | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/two.txt"
+numdiff -q -a 1e-15 "$tmp/one.txt" "$tmp/two.txt" > /dev/null 2>&1 && ok "one_mean: gran-mean's table for a single sample" ||
+    bad "one_mean differs from gran-mean: $(paste -d'|' "$tmp/one.txt" "$tmp/two.txt" | head -2)"
+
 # --- the pipeline end to end -----------------------------------------------------
 mk=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny PIPE_OUT="$tmp/out" PIPE_FIG="$tmp/fig")
 start=$(date +%s)
