@@ -99,6 +99,17 @@ else
     done
 fi
 
+# A window resumed from a kept checkpoint is the window of one uninterrupted run.
+e=$(cat "$tmp/out/stages/s0.15")
+first=$(awk '!/^#/ { print $2; exit }' "$tmp/out/run/s01/ckpt/index.txt")
+if awk -v e="$e" -v f="$first" 'BEGIN { exit !(e > f) }'; then
+    "$bin/gran-biaxial" "$tmp/out/samples/s01.gran" --until "$(awk -v e="$e" 'BEGIN { print e + 1e-4 }')" --inertial 4e-4 \
+        --curve "$tmp/direct-curve.txt" --snap-at "$e" --window 5e-6 --snap-dir "$tmp/direct" -q
+    "$bin/gran-diff" "$tmp/direct/${e}_a.gran" "$tmp/direct/${e}_b.gran" | "$bin/gran-grad" > "$tmp/direct.tri"
+    cmp -s "$tmp/direct.tri" "$tmp/out/win/s01/s0.15-w5e-6.tri" && ok "a resumed window equals the uninterrupted run's (stage $e)" ||
+        bad "the resumed window s01/s0.15 differs from an uninterrupted run"
+else bad "stage s0.15 ($e) lies before the first checkpoint ($first): the resume is not exercised"; fi
+
 # Incremental: nothing to do the second time; fig4 plans only divergence windows;
 # deleting one window recomputes that window and what depends on it only.
 "${mk[@]}" -q figures && ok "a second make figures is a no-op" || bad "a second make figures would do work"
