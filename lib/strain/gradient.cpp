@@ -90,17 +90,42 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
             r.vert[5] = oy + e2.y;
         }
     }
-    // Sort small keys rather than the rows themselves, then gather.
-    struct Key {
-        std::int64_t i, j, k;
-        double cx, cy;
-        std::size_t row;
-    };
-    std::vector<Key> keys(nt);
-    for (std::size_t t = 0; t < nt; ++t) keys[t] = {rows[t].i, rows[t].j, rows[t].k, rows[t].cx, rows[t].cy, t};
-    std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
-        return std::tie(p.i, p.j, p.k, p.cx, p.cy) < std::tie(q.i, q.j, q.k, q.cx, q.cy);
-    });
+    // Sort small keys rather than the rows themselves, then gather. When the ids span
+    // fewer than 2^21 values, (i, j, k) packs into one integer with the same order.
+    std::vector<std::size_t> order(nt);
+    std::int64_t id_min = 0, id_max = 0;
+    if (d.size()) {
+        const auto [lo, hi] = std::minmax_element(d.id.begin(), d.id.end());
+        id_min = *lo;
+        id_max = *hi;
+    }
+    if (static_cast<std::uint64_t>(id_max) - static_cast<std::uint64_t>(id_min) < (std::uint64_t{1} << 21)) {
+        struct Key {
+            std::uint64_t ijk;
+            double cx, cy;
+            std::size_t row;
+        };
+        std::vector<Key> keys(nt);
+        auto rel = [&](std::int64_t id) { return static_cast<std::uint64_t>(id - id_min); };
+        for (std::size_t t = 0; t < nt; ++t)
+            keys[t] = {rel(rows[t].i) << 42 | rel(rows[t].j) << 21 | rel(rows[t].k), rows[t].cx, rows[t].cy, t};
+        std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
+            return std::tie(p.ijk, p.cx, p.cy) < std::tie(q.ijk, q.cx, q.cy);
+        });
+        for (std::size_t t = 0; t < nt; ++t) order[t] = keys[t].row;
+    } else {
+        struct Key {
+            std::int64_t i, j, k;
+            double cx, cy;
+            std::size_t row;
+        };
+        std::vector<Key> keys(nt);
+        for (std::size_t t = 0; t < nt; ++t) keys[t] = {rows[t].i, rows[t].j, rows[t].k, rows[t].cx, rows[t].cy, t};
+        std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
+            return std::tie(p.i, p.j, p.k, p.cx, p.cy) < std::tie(q.i, q.j, q.k, q.cx, q.cy);
+        });
+        for (std::size_t t = 0; t < nt; ++t) order[t] = keys[t].row;
+    }
     TriangleField f;
     f.box = d.box;
     f.box2 = d.box2;
@@ -114,7 +139,7 @@ TriangleField triangle_gradients(const DisplacementField& d, const std::vector<P
     f.grad.resize(nt);
     if (with_vertices) f.vertices.resize(6 * nt);
     for (std::size_t t = 0; t < nt; ++t) {
-        const Row& r = rows[keys[t].row];
+        const Row& r = rows[order[t]];
         f.i[t] = r.i;
         f.j[t] = r.j;
         f.k[t] = r.k;
