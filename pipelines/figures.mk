@@ -96,6 +96,11 @@ P_THREADS := 1
 else ifneq ($(filter fig% figures pipe-%,$(MAKECMDGOALS)),)
 $(error SCALE must be quick, paper, paper1 or tiny (got '$(SCALE)'))
 endif
+ifeq ($(P_NSAMP),1)
+ifneq ($(filter fig5 fig6 fig7 figures,$(MAKECMDGOALS)),)
+$(error SCALE=$(SCALE) has a single sample: the collapse fits behind fig5, fig6, fig7 need an ensemble; make pipe-windows fig1 fig2 fig3 fig4 fig-null)
+endif
+endif
 P_SEED0 ?= 1000
 P_BIG_SEED ?= 4500
 P_SMALL_W ?= 5e-6
