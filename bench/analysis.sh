@@ -36,6 +36,7 @@ pair() { gran-grad "$1" "$2" | gran-cg; }
 
 echo "# strain analysis benchmark: gran-diff A B | gran-grad | gran-cg, binary inputs (bench/analysis_gen)"
 echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "# scheduling priority (niceness) of this run: $(nice)"
 echo "# median of repeated runs, milliseconds (wall clock, and CPU time = user + system of all processes)."
 echo "# pipe: default threads (one per core); pipe1: --threads 1; grad_pair: gran-grad A B | gran-cg."
 echo "# diff, grad, cg: each tool alone on files (default threads)."
