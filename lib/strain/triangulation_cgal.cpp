@@ -2,6 +2,13 @@
 // constructions): primary points plus ghost copies in a margin around the cell.
 #include "strain/triangulation.hpp"
 
+// CGAL's internal assertions cost about 15 % of the insertion time; the release
+// build leaves them out (the debug and sanitizer builds keep them). The result is
+// checked here anyway: 2N triangles, each with its circumdisk in the covered region.
+#if defined(__OPTIMIZE__) && !defined(__SANITIZE_ADDRESS__) && !defined(CGAL_NDEBUG)
+#define CGAL_NDEBUG
+#endif
+
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
