@@ -235,6 +235,7 @@ $(P_O)/div/collapse.txt $(P_O)/div/collapsed.txt &: $(call p_deps,$(P_O)/div/lon
 	    --collapsed $(P_O)/div/collapsed.txt > $(P_O)/div/collapse.txt.tmp
 	mv $(P_O)/div/collapse.txt.tmp $(P_O)/div/collapse.txt
 $(P_O)/shear/crossover.txt: $(call p_deps,$(P_SHEAR_MEANS)) pipelines/crossover.sh | $(call P_T,crossover)
+	@mkdir -p $(@D)
 	bash pipelines/crossover.sh $(BIN) shear $(P_SHEAR_MEANS) > $@.tmp && mv $@.tmp $@
 $(P_O)/shear/saturation.txt: $(call p_deps,$(P_O)/shear/crossover.txt) pipelines/saturation.awk
 	awk -f pipelines/saturation.awk $< > $@.tmp && mv $@.tmp $@
