@@ -18,7 +18,7 @@ int main(int argc, char** argv)
         "cell mass on L_x, friction mu switched on. Writes the curve table with the columns\n"
         "step time eps1 eps2 epsv sigma1 sigma2 tau coord sliding ke (strains and stresses positive\n"
         "in compression, tau = (sigma1 - sigma3)/sigma3, coord = 2 contacts / N), snapshot pairs and\n"
-        "checkpoints; --resume continues a checkpoint bit-identically.");
+        "checkpoints; --resume continues a checkpoint bit-identically (IN is then not needed).");
     std::string input = "-", curve, snap_at, snap_dir = ".", checkpoint, keep, resume, integrator;
     std::optional<double> mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, skin;
     double until = -1, curve_every = 1e-4, window = 5e-6, ckpt_every = 0;
