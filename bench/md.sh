@@ -35,7 +35,7 @@ for n in ${NS:-2500 10000 45000}; do
     sample="$work/bench-$n.gran"
     if [ ! -f "$sample" ]; then
         echo "bench-md: preparing $n grains" >&2
-        "$bin/gran-prepare" -n "$n" --seed 1 --threads 2 -q --tol-stress 1e-2 --tol-ke 1e-6 --tol-force 1e-2 -o "$sample"
+        "$bin/gran-prepare" -n "$n" --seed 1 -q --tol-stress 1e-2 --tol-ke 1e-6 --tol-force 1e-2 -o "$sample"
     fi
     s=${steps[$n]}
     until=$(awk -v s="$s" 'BEGIN { printf "%.12g", (s - 0.5) * 8.5e-9 }')
