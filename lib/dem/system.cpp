@@ -18,7 +18,8 @@ namespace {
 // number of threads.
 constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
-constexpr int nvals = 8;
+constexpr int nvals = 10;
+constexpr int lanes = 8; // partial sums per pair block (fixed: part of the summation order)
 // Below this many grains the threads cost more than they bring (and spin-waiting threads
 // on a busy machine cost a lot): run serially. Results are the same either way.
 constexpr std::size_t parallel_threshold = 2048;
@@ -323,6 +324,15 @@ void System::index_pairs()
     m_pfx.assign(np, 0);
     m_pfy.assign(np, 0);
     m_pflag.assign(np, 0);
+    m_peta.resize(np);
+    m_mass.resize(n);
+    m_inertia.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        m_mass[i] = 1.0 / inv_m[i];
+        m_inertia[i] = 1.0 / inv_I[i];
+    }
+    const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
+    for (std::size_t k = 0; k < np; ++k) m_peta[k] = eta0 * std::sqrt(1.0 / (inv_m[pi[k]] + inv_m[pj[k]]));
     m_fx.resize(n);
     m_fy.resize(n);
     m_tq.resize(n);
@@ -339,15 +349,15 @@ void System::check_rebuild(double max_disp2)
 
 // ------------------------------------------------------------------ forces
 
-void System::compute_forces(bool advance_history)
+void System::compute_forces(int stage)
 {
+    const bool advance_history = stage != 0;
     const std::size_t n = size(), np = pi.size();
     const double Lx = cx.L, Ly = cy.L;
     // Affine rate h' h^-1 of the cell: enters every relative velocity, across the boundary or not.
     const double ex = cx.L1 / Lx, ey = cy.L1 / Ly;
     const double k_n = p.k_n, k_t = p.k_n * p.kt_ratio, mu = p.mu;
     const double dt = advance_history ? p.dt : 0.0;
-    const double eta0 = 2 * p.zeta * std::sqrt(k_n); // eta = 2 zeta sqrt(m_ij k_n)
     const double lim = p.max_overlap;
     const std::size_t nbp = (np + pair_block - 1) / pair_block, nbg = (n + grain_block - 1) / grain_block;
     m_block.assign((nbp + nbg) * nvals, 0.0);
@@ -360,67 +370,119 @@ void System::compute_forces(bool advance_history)
     double* PFY = m_pfy.data();
     std::uint8_t* FLAG = m_pflag.data();
     const double *SX = sx.data(), *SY = sy.data(), *VX = vx.data(), *VY = vy.data(), *W = w.data();
-    const double *A = a.data(), *IM = inv_m.data();
+    const double *A = a.data(), *IM = inv_m.data(), *II = inv_I.data();
+    const double* ETA = m_peta.data();
+    const double *MM = m_mass.data(), *MI = m_inertia.data();
+    // integrator state for the fused correction
+    double *MSX = sx.data(), *MSY = sy.data(), *MVX = vx.data(), *MVY = vy.data(), *MW = w.data();
+    double *AX = ax.data(), *AY = ay.data(), *AW = aw.data(), *JX = jx.data(), *JY = jy.data(), *JW = jw.data();
+    const double dtc = p.dt, dt2h = 0.5 * dtc * dtc;
+    const double cr = gear_c0 * dt2h, cv = gear_c1 * 0.5 * dtc, cj = gear_c3 * 3.0 / dtc;
+    const double ilx = 1.0 / Lx, ily = 1.0 / Ly;
 
 #pragma omp parallel if (n >= parallel_threshold)
     {
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbp); ++b) {
             const std::size_t k0 = b * pair_block, k1 = std::min(np, k0 + pair_block);
-            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1;
-            std::int64_t nc = 0, ns = 0;
-            for (std::size_t k = k0; k < k1; ++k) {
-                const std::int32_t i = PI[k], j = PJ[k];
-                const double dx = wrap_half(SX[j] - SX[i]) * Lx;
-                const double dy = wrap_half(SY[j] - SY[i]) * Ly;
-                const double R = A[i] + A[j];
-                const double r2 = dx * dx + dy * dy;
-                if (!(r2 < R * R)) {
-                    FT[k] = 0; // contact lost: history reset
-                    PFX[k] = 0;
-                    PFY[k] = 0;
-                    FLAG[k] = 0;
-                    continue;
+            // Groups of `lanes` pairs: their grain data is gathered with scalar loads into short
+            // arrays (hardware gathers are slow), then a branch-free body runs as vectors. Each
+            // lane keeps its own partial sums, so the order of every addition is fixed by the
+            // source: the same result for any vector width and any thread count.
+            alignas(64) double acc_xx[lanes] = {}, acc_yy[lanes] = {}, acc_xy[lanes] = {}, acc_el[lanes] = {},
+                               acc_fn[lanes] = {}, acc_nc[lanes] = {}, acc_ns[lanes] = {}, acc_ov[lanes] = {};
+            for (std::size_t g = k0; g < k1; g += lanes) {
+                const int m = static_cast<int>(std::min<std::size_t>(lanes, k1 - g));
+                alignas(64) double gdx[lanes], gdy[lanes], gdvx[lanes], gdvy[lanes], gai[lanes], gaj[lanes],
+                    gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
+                for (int l = 0; l < m; ++l) {
+                    const std::size_t k = g + l;
+                    const std::int32_t i = PI[k], j = PJ[k];
+                    gdx[l] = SX[j] - SX[i];
+                    gdy[l] = SY[j] - SY[i];
+                    gdvx[l] = VX[j] - VX[i];
+                    gdvy[l] = VY[j] - VY[i];
+                    gai[l] = A[i];
+                    gaj[l] = A[j];
+                    gwi[l] = W[i];
+                    gwj[l] = W[j];
+                    gft[l] = FT[k];
+                    geta[l] = ETA[k];
                 }
-                const double r = std::sqrt(r2);
-                const double inv_r = 1.0 / r;
-                const double nx = dx * inv_r, ny = dy * inv_r; // unit normal from i to j
-                const double delta = R - r;                    // overlap
-                if (delta > lim * std::min(A[i], A[j]) && bad < 0) bad = static_cast<double>(k);
-                // Relative velocity of j with respect to i: fluctuations plus the affine part.
-                const double vrx = VX[j] - VX[i] + ex * dx;
-                const double vry = VY[j] - VY[i] + ey * dy;
-                const double v_n = vrx * nx + vry * ny;                           // > 0 separating
-                const double v_t = -vrx * ny + vry * nx - (A[i] * W[i] + A[j] * W[j]); // along t = (-n_y, n_x)
-                const double eta = eta0 * std::sqrt(1.0 / (IM[i] + IM[j]));
-                double f_n = k_n * delta - eta * v_n;
-                if (f_n < 0) f_n = 0; // never attractive
-                double f_t = FT[k] + k_t * v_t * dt;
-                const double f_max = mu * f_n;
-                std::uint8_t flag = 1;
-                if (std::abs(f_t) > f_max) {
-                    f_t = std::copysign(f_max, f_t); // Coulomb slip
-                    flag = 3;
+                for (int l = m; l < lanes; ++l) { // padding lanes: apart, no contact
+                    gdx[l] = gdy[l] = 0.25;
+                    gdvx[l] = gdvy[l] = gwi[l] = gwj[l] = gft[l] = geta[l] = 0;
+                    gai[l] = gaj[l] = 1e-6;
                 }
-                FT[k] = f_t;
-                FLAG[k] = flag;
-                // Force on i: -f_n n + f_t t; on j the opposite.
-                const double Fx = -f_n * nx - f_t * ny;
-                const double Fy = -f_n * ny + f_t * nx;
-                PFX[k] = Fx;
-                PFY[k] = Fy;
-                // sigma_ab = (1/A) sum f_a l_b with f the force on j and l = r_j - r_i.
-                sxx -= Fx * dx;
-                syy -= Fy * dy;
-                sxy -= 0.5 * (Fx * dy + Fy * dx);
-                el += 0.5 * k_n * delta * delta;
-                sfn += f_n;
-                ++nc;
-                ns += flag >> 1;
+                alignas(64) double oft[lanes], ofx[lanes], ofy[lanes], ofl[lanes];
+                for (int l = 0; l < lanes; ++l) {
+                    const double sdx = gdx[l], sdy = gdy[l];
+                    const double dx = (sdx > 0.5 ? sdx - 1.0 : (sdx < -0.5 ? sdx + 1.0 : sdx)) * Lx;
+                    const double dy = (sdy > 0.5 ? sdy - 1.0 : (sdy < -0.5 ? sdy + 1.0 : sdy)) * Ly;
+                    const double R = gai[l] + gaj[l];
+                    const double r2 = dx * dx + dy * dy;
+                    const double c = r2 < R * R ? 1.0 : 0.0;       // contact
+                    const double r = std::sqrt(c > 0 ? r2 : R * R + 1.0);
+                    const double inv_r = 1.0 / r;
+                    const double nx = dx * inv_r, ny = dy * inv_r; // unit normal from i to j
+                    const double delta = c > 0 ? R - r : 0.0;      // overlap
+                    // Relative velocity of j with respect to i: fluctuations plus the affine part.
+                    const double vrx = gdvx[l] + ex * dx;
+                    const double vry = gdvy[l] + ey * dy;
+                    const double v_n = vrx * nx + vry * ny;                                        // > 0 separating
+                    const double v_t = -vrx * ny + vry * nx - (gai[l] * gwi[l] + gaj[l] * gwj[l]); // along t = (-n_y, n_x)
+                    const double fn0 = k_n * delta - geta[l] * v_n; // eta = 2 zeta sqrt(m_ij k_n)
+                    const double f_n = (c > 0 && fn0 > 0) ? fn0 : 0.0; // never attractive, 0 when open
+                    const double ft0 = c > 0 ? gft[l] + k_t * v_t * dt : 0.0; // history reset when open
+                    const double f_max = mu * f_n;
+                    const double sl = std::abs(ft0) > f_max ? 1.0 : 0.0;
+                    const double f_t = sl > 0 ? std::copysign(f_max, ft0) : ft0; // Coulomb slip
+                    oft[l] = f_t;
+                    ofl[l] = c + 2 * sl;
+                    // Force on i: -f_n n + f_t t; on j the opposite.
+                    const double Fx = -f_n * nx - f_t * ny;
+                    const double Fy = -f_n * ny + f_t * nx;
+                    ofx[l] = Fx;
+                    ofy[l] = Fy;
+                    // sigma_ab = (1/A) sum f_a l_b with f the force on j and l = r_j - r_i.
+                    acc_xx[l] -= Fx * dx;
+                    acc_yy[l] -= Fy * dy;
+                    acc_xy[l] -= 0.5 * (Fx * dy + Fy * dx);
+                    acc_el[l] += 0.5 * k_n * delta * delta;
+                    acc_fn[l] += f_n;
+                    acc_nc[l] += c;
+                    acc_ns[l] += sl;
+                    const double ov = delta / (gai[l] < gaj[l] ? gai[l] : gaj[l]);
+                    acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
+                }
+                for (int l = 0; l < m; ++l) {
+                    const std::size_t k = g + l;
+                    FT[k] = oft[l];
+                    PFX[k] = ofx[l];
+                    PFY[k] = ofy[l];
+                    FLAG[k] = static_cast<std::uint8_t>(ofl[l]);
+                }
             }
+            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0, bad_ratio = 0;
+            double nc = 0, ns = 0;
+            for (int l = 0; l < lanes; ++l) {
+                sxx += acc_xx[l]; syy += acc_yy[l]; sxy += acc_xy[l]; el += acc_el[l]; sfn += acc_fn[l];
+                nc += acc_nc[l]; ns += acc_ns[l];
+                ovmax = std::max(ovmax, acc_ov[l]);
+            }
+            if (!(ovmax <= lim)) // rare: find the first offending pair of the block
+                for (std::size_t k = k0; k < k1 && bad < 0; ++k) {
+                    const std::int32_t i = PI[k], j = PJ[k];
+                    const double dx = wrap_half(SX[j] - SX[i]) * Lx, dy = wrap_half(SY[j] - SY[i]) * Ly;
+                    const double d = A[i] + A[j] - std::sqrt(dx * dx + dy * dy);
+                    if (!(d <= lim * std::min(A[i], A[j]))) {
+                        bad = static_cast<double>(k);
+                        bad_ratio = d / std::min(A[i], A[j]);
+                    }
+                }
             double* o = bp + b * nvals;
             o[0] = sxx; o[1] = syy; o[2] = sxy; o[3] = el; o[4] = sfn;
-            o[5] = static_cast<double>(nc); o[6] = static_cast<double>(ns); o[7] = bad;
+            o[5] = nc; o[6] = ns; o[7] = bad; o[8] = bad_ratio;
         }
         // Per grain, in a fixed order: pairs where it is first (contiguous), then where it is second.
         const std::int32_t* FIRST = m_first.data();
@@ -430,7 +492,7 @@ void System::compute_forces(bool advance_history)
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbg); ++b) {
             const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
-            double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1;
+            double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1, ke = 0;
             for (std::size_t i = i0; i < i1; ++i) {
                 double fx = 0, fy = 0, t = 0;
                 for (std::int32_t k = FIRST[i]; k < FIRST[i + 1]; ++k) {
@@ -448,29 +510,54 @@ void System::compute_forces(bool advance_history)
                 FY[i] = fy;
                 TQ[i] = A[i] * t; // torque of f_t t at lever arm a_i (same sign on both grains)
                 if (!std::isfinite(fx + fy + t) && bad < 0) bad = static_cast<double>(i);
-                const double m = 1.0 / IM[i];
+                const double m = MM[i];
                 kxx += m * VX[i] * VX[i];
                 kyy += m * VY[i] * VY[i];
                 kxy += m * VX[i] * VY[i];
                 unb += std::sqrt(fx * fx + fy * fy);
+                if (stage == 0) continue;
+                // Integrator correction, fused here to stream through the grains once.
+                const double gx = fx * IM[i], gy = fy * IM[i], gw = TQ[i] * II[i];
+                if (stage == 1) { // Gear corrector with Delta a = F/m - a_predicted
+                    const double dx = gx - AX[i], dy = gy - AY[i], dw = gw - AW[i];
+                    MSX[i] += cr * dx * ilx;
+                    MSY[i] += cr * dy * ily;
+                    MVX[i] += cv * dx;
+                    MVY[i] += cv * dy;
+                    MW[i] += cv * dw;
+                    JX[i] += cj * dx;
+                    JY[i] += cj * dy;
+                    JW[i] += cj * dw;
+                } else { // Verlet second half kick
+                    MVX[i] += 0.5 * dtc * gx;
+                    MVY[i] += 0.5 * dtc * gy;
+                    MW[i] += 0.5 * dtc * gw;
+                }
+                AX[i] = gx;
+                AY[i] = gy;
+                AW[i] = gw;
+                ke += 0.5 * ((MVX[i] * MVX[i] + MVY[i] * MVY[i]) * m + MW[i] * MW[i] * MI[i]);
             }
             double* o = bg + b * nvals;
-            o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad;
+            o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad; o[5] = ke;
         }
     }
     Observables o;
-    double bad_pair = -1, bad_grain = -1;
+    double bad_pair = -1, bad_grain = -1, bad_ratio = 0;
     for (std::size_t b = 0; b < nbp; ++b) {
         const double* v = bp + b * nvals;
         o.sxx_c += v[0]; o.syy_c += v[1]; o.sxy_c += v[2]; o.elastic += v[3]; o.sum_fn += v[4];
         o.contacts += static_cast<std::int64_t>(v[5]);
         o.sliding += static_cast<std::int64_t>(v[6]);
-        if (v[7] >= 0 && bad_pair < 0) bad_pair = v[7];
+        if (v[7] >= 0 && bad_pair < 0) {
+            bad_pair = v[7];
+            bad_ratio = v[8];
+        }
     }
-    double kxx = 0, kyy = 0, kxy = 0;
+    double kxx = 0, kyy = 0, kxy = 0, ke = 0;
     for (std::size_t b = 0; b < nbg; ++b) {
         const double* v = bg + b * nvals;
-        kxx += v[0]; kyy += v[1]; kxy += v[2]; o.sum_unbalanced += v[3];
+        kxx += v[0]; kyy += v[1]; kxy += v[2]; o.sum_unbalanced += v[3]; ke += v[5];
         if (v[4] >= 0 && bad_grain < 0) bad_grain = v[4];
     }
     if (bad_grain >= 0) {
@@ -478,13 +565,10 @@ void System::compute_forces(bool advance_history)
         fail_instability("the force on grain " + std::to_string(id[i]) + " is not finite");
     }
     if (bad_pair >= 0) {
+        // Positions were already corrected in the fused pass: report the overlap as measured.
         std::size_t k = static_cast<std::size_t>(bad_pair);
-        const std::int32_t i = pi[k], j = pj[k];
-        double dx = wrap_half(sx[j] - sx[i]) * Lx, dy = wrap_half(sy[j] - sy[i]) * Ly;
-        double delta = a[i] + a[j] - std::sqrt(dx * dx + dy * dy);
-        fail_instability("grains " + std::to_string(id[i]) + " and " + std::to_string(id[j]) +
-                         " overlap by " + number(delta / std::min(a[i], a[j])) +
-                         " of the smaller radius (limit " + number(lim) + ")");
+        fail_instability("grains " + std::to_string(id[pi[k]]) + " and " + std::to_string(id[pj[k]]) +
+                         " overlap by " + number(bad_ratio) + " of the smaller radius (limit " + number(lim) + ")");
     }
     const double area = Lx * Ly;
     o.sxx_c /= area;
@@ -493,13 +577,13 @@ void System::compute_forces(bool advance_history)
     o.sxx = o.sxx_c + kxx / area;
     o.syy = o.syy_c + kyy / area;
     o.sxy = o.sxy_c + kxy / area;
-    o.ke = obs.ke;
+    o.ke = stage == 0 ? obs.ke : ke;
     obs = o;
 }
 
 void System::initial_forces()
 {
-    compute_forces(false);
+    compute_forces(0);
     const std::size_t n = size();
     for (std::size_t i = 0; i < n; ++i) {
         ax[i] = m_fx[i] * inv_m[i];
@@ -593,50 +677,9 @@ void System::advance()
         }
     }
     check_rebuild(max_disp2);
-    compute_forces(true);
-
-    // Corrector (Gear) or second half kick (Verlet); kinetic energy in fixed blocks.
-    const std::size_t nbg = (n + grain_block - 1) / grain_block;
-    std::vector<double> ke_block(nbg, 0.0);
-    SX = sx.data(); SY = sy.data(); VX = vx.data(); VY = vy.data(); W = w.data();
-    AX = ax.data(); AY = ay.data(); AW = aw.data(); JX = jx.data(); JY = jy.data(); JW = jw.data();
-    const double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
-    const double *IM = inv_m.data(), *II = inv_I.data();
+    compute_forces(gear ? 1 : 2);
+    const double ke = obs.ke;
     const double cr = gear_c0 * dt2h, cv = gear_c1 * 0.5 * dt, cj = gear_c3 * 3.0 / dt;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-    for (long b = 0; b < static_cast<long>(nbg); ++b) {
-        const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
-        double ke = 0;
-        for (std::size_t i = i0; i < i1; ++i) {
-            const double fx = FX[i] * IM[i], fy = FY[i] * IM[i], fw = TQ[i] * II[i];
-            if (gear) {
-                const double dx = fx - AX[i], dy = fy - AY[i], dw = fw - AW[i];
-                SX[i] += cr * dx * ilx;
-                SY[i] += cr * dy * ily;
-                VX[i] += cv * dx;
-                VY[i] += cv * dy;
-                W[i] += cv * dw;
-                AX[i] = fx;
-                AY[i] = fy;
-                AW[i] = fw;
-                JX[i] += cj * dx;
-                JY[i] += cj * dy;
-                JW[i] += cj * dw;
-            } else {
-                AX[i] = fx;
-                AY[i] = fy;
-                AW[i] = fw;
-                VX[i] += 0.5 * dt * fx;
-                VY[i] += 0.5 * dt * fy;
-                W[i] += 0.5 * dt * fw;
-            }
-            ke += 0.5 * ((VX[i] * VX[i] + VY[i] * VY[i]) / IM[i] + W[i] * W[i] / II[i]);
-        }
-        ke_block[b] = ke;
-    }
-    double ke = 0;
-    for (double v : ke_block) ke += v;
-    obs.ke = ke;
 
     auto correct_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
         if (c.mode != CellAxis::Mode::stress_mass) return;
