@@ -93,6 +93,11 @@ $(BIN)/%: $(B)/tools/%.o $(ARCHIVE)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_ALL) $< $(ARCHIVE) $(LDLIBS_ALL) -o $@
 
+# Benchmark programs: one bench/NAME.cpp each, linked against the archive.
+$(B)/bench/%: $(B)/bench/%.o $(ARCHIVE)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_ALL) $< $(ARCHIVE) $(LDLIBS_ALL) -o $@
+
 $(UNIT): $(TEST_OBJ) $(ARCHIVE) $(B)/test-objects.list
 	$(CXX) $(CXXFLAGS_ALL) $(TEST_OBJ) $(ARCHIVE) $(LDLIBS_ALL) -o $@
 
@@ -122,4 +127,5 @@ clean:
 
 -include $(wildcard mk/*.mk)
 -include $(wildcard pipelines/*.mk)
+-include $(wildcard $(B)/bench/*.d)
 -include $(LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d) $(TOOL_SRC:tools/%.cpp=$(B)/tools/%.d)

@@ -121,6 +121,13 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
     do {
         if (!in.next(line)) throw InputError(source, 0, "empty input");
     } while (line.find_first_not_of(" \t") == std::string_view::npos);
+    // LAMMPS writes optional UNITS and TIME items before the timestep (dump_modify units/time yes).
+    while (starts_with(line, "ITEM: UNITS") || (starts_with(line, "ITEM: TIME") && !starts_with(line, "ITEM: TIMESTEP"))) {
+        const bool is_time = starts_with(line, "ITEM: TIME");
+        words_of(in.expect("a value"), w);
+        if (is_time && (w.size() != 1 || !parse_double(w[0], c.time))) in.fail("time is not a finite number");
+        line = in.expect("'ITEM: TIMESTEP'");
+    }
     if (!starts_with(line, "ITEM: TIMESTEP")) in.fail("expected 'ITEM: TIMESTEP' (not a LAMMPS dump or .gran file)");
     words_of(in.expect("the timestep"), w);
     if (w.size() != 1 || !parse_int(w[0], c.timestep)) in.fail("timestep is not an integer");
@@ -237,7 +244,7 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
     // Only the first frame is read; anything after it must be another frame.
     while (in.next(line)) {
         if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
-        if (!starts_with(line, "ITEM: TIMESTEP"))
+        if (!starts_with(line, "ITEM: TIMESTEP") && !starts_with(line, "ITEM: TIME") && !starts_with(line, "ITEM: UNITS"))
             in.fail("more atom rows than NUMBER OF ATOMS (" + std::to_string(n) + ")");
         break;
     }

@@ -265,3 +265,15 @@ TEST_CASE("a write error is reported, not silently dropped", "[io][output]")
     out.stream() << std::string(1 << 16, 'x');
     REQUIRE_THROWS_AS(out.commit(), Failure);
 }
+
+TEST_CASE("LAMMPS UNITS and TIME items before the timestep are accepted", "[io][config]")
+{
+    std::string text = "ITEM: UNITS\nlj\nITEM: TIME\n2.5\nITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n1\n"
+                       "ITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n-0.5 0.5\nITEM: ATOMS id x y radius\n1 1 1 0.5\n"
+                       "ITEM: TIME\n3.5\nITEM: TIMESTEP\n20\n";
+    auto c = io::parse_configuration(text, "t");
+    REQUIRE(c.time == 2.5);
+    REQUIRE(c.timestep == 10);
+    REQUIRE(c.size() == 1);
+    REQUIRE_THROWS_AS(io::parse_configuration("ITEM: TIME\nsoon\nITEM: TIMESTEP\n0\n", "t"), InputError);
+}
