@@ -42,7 +42,9 @@ endif
 
 B := build/$(CONFIG)
 WARN := -Wall -Wextra -Wpedantic -Wno-unused-parameter
-ifeq ($(CI),true)
+# -Werror only in CI, and not for the sanitizer build: GCC 12's -O1 sanitizer
+# instrumentation raises false -Wmaybe-uninitialized warnings inside libstdc++.
+ifeq ($(CI)$(SAN),true)
 WARN += -Werror
 endif
 CPPFLAGS_ALL := -Ilib -isystem /usr/include/eigen3 -DGRAN_VERSION='"$(VERSION)"'
