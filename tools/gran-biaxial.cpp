@@ -35,7 +35,7 @@ int main(int argc, char** argv)
     tool.option("resume", resume, "CKPT", "continue the run saved in CKPT (physics options come from it)");
     tool.threads_option(threads);
     tool.option("integrator", integrator, "NAME", "gear (3rd-order predictor-corrector) or verlet [gear]");
-    tool.option("dt-factor", dtf, "C", "time step dt = C sqrt(m_min / k_n) [0.1]");
+    tool.option("dt-factor", dtf, "C", "time step dt = C sqrt(m_min / k_n) [0.1 gear, 0.3 verlet: see bench/results/accuracy.txt]");
     tool.option("strain-per-step", sps, "S", "time step from the axial strain per step instead (the method: 8.5e-9)");
     tool.option("inertial", inertial, "I", "inertial number I = eps1' <d> sqrt(rho / sigma3) [5e-5]");
     tool.option("mu", mu, "MU", "friction coefficient [1]");

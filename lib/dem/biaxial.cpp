@@ -135,7 +135,7 @@ void BiaxialRun::start(const io::Configuration& c, const BiaxialPhysics& ph)
     }
     st.strain_rate = strain_rate_from_inertial(st.inertial, st.sigma3, dsum / static_cast<double>(c.size()));
     if (ph.strain_per_step) p.dt = *ph.strain_per_step / st.strain_rate;
-    else p.dt = time_step_from_factor(ph.dt_factor.value_or(default_dt_factor), rmin, p.k_n);
+    else p.dt = time_step_from_factor(ph.dt_factor.value_or(default_dt_factor(p.integrator)), rmin, p.k_n);
     sys = System{};
     sys.p = p;
     sys.load(c);

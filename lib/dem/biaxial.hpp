@@ -21,7 +21,14 @@ struct BiaxialPhysics {
     std::optional<Integrator> integrator;
 };
 
-inline constexpr double default_dt_factor = 0.1;
+/// Default time-step factors, chosen from the run-time-against-error benchmark
+/// (bench/results/accuracy.txt): the largest factor of each integrator whose
+/// errors stay on the floor set by the chaotic divergence of trajectories.
+inline constexpr double default_dt_factor_gear = 0.1, default_dt_factor_verlet = 0.3;
+inline double default_dt_factor(Integrator integrator)
+{
+    return integrator == Integrator::verlet ? default_dt_factor_verlet : default_dt_factor_gear;
+}
 
 /// What to write while running (none of it changes the physics).
 struct BiaxialOutputs {
