@@ -6,6 +6,9 @@
 # The awk helpers are checked first against synthetic inputs with known answers.
 # usage: tests/pipeline_test.sh BIN [--update]   (--update rewrites the golden files)
 set -euo pipefail
+# The nested makes below are independent runs: do not inherit the parent's jobserver
+# (its file descriptors are not passed to this script, and make warns about that).
+unset MAKEFLAGS MFLAGS MAKELEVEL
 bin=$1 update=${2:-}
 root=$(cd "$(dirname "$0")/.." && pwd)
 golden=$root/data_samples/pipe/golden-tiny

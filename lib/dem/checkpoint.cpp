@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "io/checksum.hpp"
 
 namespace gran::dem {
 
@@ -19,23 +20,6 @@ static_assert(std::endian::native == std::endian::little, "checkpoints are littl
 namespace {
 
 constexpr std::uint32_t version = 1;
-
-std::uint64_t fnv(const char* data, std::size_t size)
-{
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    std::size_t words = size / 8;
-    for (std::size_t k = 0; k < words; ++k) {
-        std::uint64_t w;
-        std::memcpy(&w, data + 8 * k, 8);
-        h = (h ^ w) * 0x100000001b3ull;
-    }
-    if (size % 8) {
-        std::uint64_t w = 0;
-        std::memcpy(&w, data + 8 * words, size % 8);
-        h = (h ^ w) * 0x100000001b3ull;
-    }
-    return h;
-}
 
 struct Writer {
     std::string s;
@@ -163,7 +147,7 @@ std::string encode_checkpoint(const System& s, const BiaxialState& b)
     }
     const std::uint64_t total = w.s.size() + 8;
     std::memcpy(w.s.data() + 16, &total, 8);
-    w.put(fnv(w.s.data(), w.s.size()));
+    w.put(io::checksum64(w.s.data(), w.s.size()));
     return std::move(w.s);
 }
 
@@ -184,7 +168,7 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
                std::to_string(data.size()));
     std::uint64_t stored;
     std::memcpy(&stored, data.data() + data.size() - 8, 8);
-    if (stored != fnv(data.data(), data.size() - 8)) r.fail("checkpoint checksum mismatch (corrupt file)");
+    if (stored != io::checksum64(data.data(), data.size() - 8)) r.fail("checkpoint checksum mismatch (corrupt file)");
     r.d = data.substr(0, data.size() - 8);
     params(io, s.p);
     if (static_cast<std::uint32_t>(s.p.integrator) > 1) r.fail("unknown integrator in checkpoint");

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "core/error.hpp"
+#include "io/checksum.hpp"
 #include "io/input.hpp"
 #include "io/numbers.hpp"
 #include "io/output.hpp"
@@ -307,23 +308,6 @@ constexpr std::uint32_t binary_version = 1;
 constexpr std::size_t header_size = 8 + 4 + 4 + 8 + 8 + 8 + 32 + 32;
 constexpr std::uint32_t flag_images = 1, flag_velocities = 2, flag_reference = 4;
 
-std::uint64_t checksum(const char* data, std::size_t size)
-{
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    std::size_t words = size / 8;
-    for (std::size_t k = 0; k < words; ++k) {
-        std::uint64_t w;
-        std::memcpy(&w, data + 8 * k, 8);
-        h = (h ^ w) * 0x100000001b3ull;
-    }
-    if (size % 8) {
-        std::uint64_t w = 0;
-        std::memcpy(&w, data + 8 * words, size % 8);
-        h = (h ^ w) * 0x100000001b3ull;
-    }
-    return h;
-}
-
 std::size_t binary_size(std::uint64_t n, bool velocities)
 {
     return header_size + n * (8 + 4 + 8 * 3 + 4 + 4) + (velocities ? n * 24 : 0) + 8;
@@ -368,7 +352,7 @@ void write_binary(std::ostream& out, const Configuration& c)
         put_array(s, c.vy);
         put_array(s, c.omega);
     }
-    put(s, checksum(s.data(), s.size()));
+    put(s, checksum64(s.data(), s.size()));
     out.write(s.data(), static_cast<std::streamsize>(s.size()));
 }
 
@@ -401,7 +385,7 @@ Configuration parse_binary(std::string_view data, const std::string& source)
              " bytes, file has " + std::to_string(data.size()));
     std::uint64_t stored;
     std::memcpy(&stored, data.data() + data.size() - 8, 8);
-    if (stored != checksum(data.data(), data.size() - 8)) fail("checksum mismatch (corrupt file)");
+    if (stored != checksum64(data.data(), data.size() - 8)) fail("checksum mismatch (corrupt file)");
     get(c.timestep);
     get(c.time);
     get(c.box.xlo); get(c.box.xhi); get(c.box.ylo); get(c.box.yhi);
