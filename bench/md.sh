@@ -10,9 +10,11 @@
 # depend on how well the packing is equilibrated).
 #   bench/md.sh BIN_DIR WORK_DIR OUT_FILE [REPEATS]
 set -euo pipefail
-# Threads sleep instead of spinning at barriers: on a shared, oversubscribed machine
-# spinning threads make 2-thread runs ten times slower (measured: 41 s against 2.8 s).
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+# OpenMP's wait policy is left to the environment. On an idle machine the default
+# (spin, then sleep) is right: OMP_WAIT_POLICY=passive halved the 2-thread rate at
+# N = 10 000 (22.9 M against 42.7 M particle-steps/s). On a shared, oversubscribed
+# machine set OMP_WAIT_POLICY=passive: spinning threads then made a 2-thread run
+# fifteen times slower (41 s against 2.8 s).
 bin=$1 work=$2 out=$3 reps=${4:-3}
 mkdir -p "$work"
 declare -A steps=([2500]=16000 [10000]=4000 [45000]=1000)
@@ -31,7 +33,7 @@ tmp=$(mktemp)
 tfile=$(mktemp)
 trap 'rm -f "$tmp" "$tfile"' EXIT
 {
-    echo "# gran-biaxial, --strain-per-step 8.5e-9, Gear, mu 1, OMP_WAIT_POLICY=$OMP_WAIT_POLICY; wall_s is the median of $reps runs minus start-up"
+    echo "# gran-biaxial, --strain-per-step 8.5e-9, Gear, mu 1, OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-default}; wall_s is the median of $reps runs minus start-up"
     echo "# N threads steps wall_s particle_steps_per_s cpu_s cpu_particle_steps_per_s"
 } > "$tmp"
 for n in ${NS:-2500 10000 45000}; do

@@ -3,7 +3,7 @@
 # root (--install always tries, --check-or-install only when something is missing).
 set -euo pipefail
 PACKAGES=(g++ make libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-program-options-dev
-          catch2 libnlopt-cxx-dev gnuplot-nox numdiff)
+          catch2 libnlopt-cxx-dev gnuplot-nox numdiff time bc)
 missing() {
     local m=()
     [ -f /usr/include/eigen3/Eigen/Core ] || m+=(libeigen3-dev)
@@ -15,6 +15,8 @@ missing() {
     [ -f /usr/include/nlopt.hpp ] || m+=(libnlopt-cxx-dev)
     command -v gnuplot >/dev/null || m+=(gnuplot-nox)
     command -v numdiff >/dev/null || m+=(numdiff)
+    [ -x /usr/bin/time ] || m+=(time)   # the benchmarks' CPU times
+    command -v bc >/dev/null || m+=(bc)
     command -v g++ >/dev/null || m+=(g++)
     echo "${m[@]:-}"
 }
