@@ -9,7 +9,7 @@
 int main(int argc, char** argv)
 {
     gran::cli::Tool tool("gran-prepare", "[OPTION]... -n N",
-        "Prepare N disks (diameters uniform in [D_min, 3 D_min], D_min = 1): a random gas in a\n"
+        "Prepare N disks (diameters uniform in [D_min, D_max], D_min = 1, D_max = 3 by default): a random gas in a\n"
         "square periodic cell, compressed isotropically without friction under stress control\n"
         "to sigma3 = 1 until static equilibrium (stress error, kinetic energy and unbalanced\n"
         "force below their tolerances). Writes the configuration (.gran binary when the name\n"
@@ -23,6 +23,7 @@ int main(int argc, char** argv)
     tool.option("number,n", n, "N", "number of grains", false);
     tool.seed_option(o.seed);
     tool.output_option(output);
+    tool.option("d-max", o.d_max, "D", "largest diameter in units of D_min (size ratio; the method's is 3)");
     tool.option("kn-level", kn_level, "KAPPA", "stiffness level k_n / sigma3");
     tool.option("kt-ratio", o.params.kt_ratio, "R", "k_t / k_n");
     tool.option("damping", o.params.zeta, "ZETA", "normal viscous damping, fraction of critical");
@@ -44,6 +45,7 @@ int main(int argc, char** argv)
                                {"skin", o.params.skin}})
             gran::cli::require_positive(name, v);
         gran::cli::require_non_negative("damping", o.params.zeta);
+        gran::cli::require(o.d_max >= o.d_min, "--d-max must be at least 1 (D_min)");
         gran::cli::require(o.phi0 < 0.6, "--gas-fraction must be below 0.6 (random addition jams near 0.55)");
         gran::cli::require(o.max_steps > 0, "--max-steps must be positive");
         gran::dem::set_threads(threads);
