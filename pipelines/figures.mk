@@ -36,34 +36,26 @@ PIPE_FIG ?= figures/$(SCALE)
 #   P_BIG_MAP_LEVEL      level of the large sample's maps (fig2)
 #   P_FIG3_EPS P_FIG3_W  fig3's window on the shipped 2 500-grain sample
 #   P_THREADS            threads per DEM job (make -j runs jobs side by side)
+ifneq ($(filter $(SCALE),paper paper1),)
+P_I := 5e-5
+P_EPS := 0.025
+P_CURVE_EVERY := 5e-5
+P_SMOOTH := 1e-3
+P_CKPT_EVERY := 1e-3
+P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
+P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
+P_N := 10000
+P_MAP_LEVEL := 5
+P_THREADS := 1
 ifeq ($(SCALE),paper)
 P_NSAMP := 50
-P_N := 10000
-P_I := 5e-5
-P_EPS := 0.025
-P_CURVE_EVERY := 5e-5
-P_SMOOTH := 1e-3
-P_CKPT_EVERY := 1e-3
-P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
-P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 P_BIG_N := 45000
-P_MAP_LEVEL := 5
 P_BIG_MAP_LEVEL := 6
-P_THREADS := 1
-else ifeq ($(SCALE),paper1)
-# One paper-scale sample through both passes (timing the study on a machine).
+else
+# paper1: one paper-scale sample through both passes (timing the study on a machine).
 P_NSAMP := 1
-P_N := 10000
-P_I := 5e-5
-P_EPS := 0.025
-P_CURVE_EVERY := 5e-5
-P_SMOOTH := 1e-3
-P_CKPT_EVERY := 1e-3
-P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
-P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
-P_MAP_LEVEL := 5
 P_BIG_MAP_LEVEL := 5
-P_THREADS := 1
+endif
 else ifeq ($(SCALE),tiny)
 # The end-to-end test (pipelines/test.mk): seconds, not physics.
 P_NSAMP := 2

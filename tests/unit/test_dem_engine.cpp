@@ -240,7 +240,9 @@ TEST_CASE("a corrupt or truncated checkpoint is rejected", "[dem][checkpoint]")
     CHECK_THROWS_WITH(decode_checkpoint("GRANCONF....", "x", r, b), Catch::Contains("magic"));
 }
 
-TEST_CASE("isotropic stress control brings a gas to sigma3 in static equilibrium", "[dem][prepare]")
+namespace {
+/// A small preparation with tolerances loose enough for a unit test.
+PrepareOptions small_preparation()
 {
     PrepareOptions o;
     o.n = 150;
@@ -248,7 +250,13 @@ TEST_CASE("isotropic stress control brings a gas to sigma3 in static equilibrium
     o.tol_stress = 2e-3;
     o.tol_ke = 1e-7;
     o.tol_force = 3e-3;
-    PrepareResult r = prepare(o);
+    return o;
+}
+} // namespace
+
+TEST_CASE("isotropic stress control brings a gas to sigma3 in static equilibrium", "[dem][prepare]")
+{
+    PrepareResult r = prepare(small_preparation());
     CHECK(r.sxx == Approx(1.0).margin(2e-3));
     CHECK(r.syy == Approx(1.0).margin(2e-3));
     CHECK(r.packing_fraction > 0.80); // a jammed frictionless packing
@@ -260,13 +268,7 @@ TEST_CASE("isotropic stress control brings a gas to sigma3 in static equilibrium
 
 TEST_CASE("the biaxial protocol holds sigma_xx at sigma3 and compresses at the set strain rate", "[dem][biaxial]")
 {
-    PrepareOptions o;
-    o.n = 150;
-    o.seed = 4;
-    o.tol_stress = 2e-3;
-    o.tol_ke = 1e-7;
-    o.tol_force = 3e-3;
-    io::Configuration c = prepare(o).config;
+    io::Configuration c = prepare(small_preparation()).config;
     BiaxialRun run;
     BiaxialPhysics ph;
     ph.inertial = 1e-3; // fast, for a short test
