@@ -10,11 +10,15 @@ int main(int argc, char** argv)
 {
     gran::cli::Tool tool("gran-prepare", "[OPTION]... -n N",
         "Prepare N disks (diameters uniform in [D_min, D_max], D_min = 1, D_max = 3 by default): a random gas in a\n"
-        "square periodic cell, compressed isotropically without friction under stress control\n"
-        "to sigma3 = 1 until static equilibrium (stress error, kinetic energy and unbalanced\n"
-        "force below their tolerances). Writes the configuration (.gran binary when the name\n"
-        "ends in .gran, a LAMMPS text dump otherwise) with the reference box set to the final\n"
-        "box, zero image counters and the velocities; prints what it reached on standard error.");
+        "square periodic cell, compressed isotropically without friction to sigma3 = 1 until static\n"
+        "equilibrium (stress error and unbalanced force below their tolerances). --method fire (the\n"
+        "default) minimises the enthalpy U + sigma3 A over the grain positions and both cell lengths\n"
+        "with FIRE 2.0; --method md runs damped dynamics with both edges under stress control (and\n"
+        "also waits for the kinetic energy to fall below --tol-ke). Writes the configuration (.gran\n"
+        "binary when the name ends in .gran, a LAMMPS text dump otherwise) with the reference box set\n"
+        "to the final box, zero image counters and the velocities (zero with fire); prints what it\n"
+        "reached on standard error.");
+    std::string method = "fire";
     long n = 0;
     int threads = 1;
     std::string output;
@@ -27,13 +31,21 @@ int main(int argc, char** argv)
     tool.option("kn-level", kn_level, "KAPPA", "stiffness level k_n / sigma3");
     tool.option("kt-ratio", o.params.kt_ratio, "R", "k_t / k_n");
     tool.option("damping", o.params.zeta, "ZETA", "normal viscous damping, fraction of critical");
-    tool.option("dt-factor", o.dt_factor, "C", "time step dt = C sqrt(m_min / k_n)");
+    tool.option("method", method, "M", "fire (enthalpy minimisation) or md (damped dynamics)");
     tool.option("gas-fraction", o.phi0, "PHI", "packing fraction of the initial random gas");
-    tool.option("rate", o.rate_inertial, "I", "largest compression rate, as an inertial number");
     tool.option("tol-stress", o.tol_stress, "T", "equilibrium: |sigma_aa / sigma3 - 1| below T on both axes");
-    tool.option("tol-ke", o.tol_ke, "T", "equilibrium: kinetic energy per grain / (sigma3 <d>^2) below T");
     tool.option("tol-force", o.tol_force, "T", "equilibrium: mean |net force| / mean contact force below T");
-    tool.option("max-steps", o.max_steps, "S", "give up (exit 1) after S steps");
+    tool.option("max-iterations", o.fire.max_iterations, "K", "fire: give up (exit 1) after K iterations");
+    tool.option("fire-dt-max", o.fire.dt_max, "C", "fire: largest time step, C sqrt(m / k_n) (unit masses)");
+    tool.option("fire-dt-start", o.fire.dt_start, "C", "fire: initial time step, C sqrt(m / k_n)");
+    tool.option("fire-cell-mass", o.fire.cell_mass, "M", "fire: mass of each cell-length degree of freedom (grains: 1)");
+    tool.option("fire-max-step", o.fire.max_step, "D", "fire: largest move per iteration, in D_min");
+    tool.option("fire-alpha", o.fire.alpha_start, "A", "fire: initial velocity-mixing factor");
+    tool.option("fire-delay", o.fire.n_delay, "K", "fire: iterations with positive power before the step grows");
+    tool.option("dt-factor", o.dt_factor, "C", "md: time step dt = C sqrt(m_min / k_n)");
+    tool.option("rate", o.rate_inertial, "I", "md: largest compression rate, as an inertial number");
+    tool.option("tol-ke", o.tol_ke, "T", "md: kinetic energy per grain / (sigma3 <d>^2) below T");
+    tool.option("max-steps", o.max_steps, "S", "md: give up (exit 1) after S steps");
     tool.option("skin", o.params.skin, "S", "Verlet skin of the neighbour list (length)");
     tool.threads_option(threads);
     tool.example("gran-prepare -n 10000 --seed 7 -o sample.gran");
@@ -42,12 +54,19 @@ int main(int argc, char** argv)
         for (auto [name, v] : {std::pair{"kn-level", kn_level}, {"kt-ratio", o.params.kt_ratio},
                                {"dt-factor", o.dt_factor}, {"gas-fraction", o.phi0}, {"rate", o.rate_inertial},
                                {"tol-stress", o.tol_stress}, {"tol-ke", o.tol_ke}, {"tol-force", o.tol_force},
-                               {"skin", o.params.skin}})
+                               {"skin", o.params.skin}, {"fire-dt-max", o.fire.dt_max},
+                               {"fire-dt-start", o.fire.dt_start}, {"fire-cell-mass", o.fire.cell_mass},
+                               {"fire-max-step", o.fire.max_step}, {"fire-alpha", o.fire.alpha_start}})
             gran::cli::require_positive(name, v);
         gran::cli::require_non_negative("damping", o.params.zeta);
         gran::cli::require(o.d_max >= o.d_min, "--d-max must be at least 1 (D_min)");
         gran::cli::require(o.phi0 < 0.6, "--gas-fraction must be below 0.6 (random addition jams near 0.55)");
         gran::cli::require(o.max_steps > 0, "--max-steps must be positive");
+        gran::cli::require(o.fire.max_iterations > 0, "--max-iterations must be positive");
+        gran::cli::require(o.fire.n_delay >= 0, "--fire-delay must not be negative");
+        gran::cli::require(o.fire.alpha_start < 1, "--fire-alpha must be below 1");
+        gran::cli::require(o.fire.dt_start <= o.fire.dt_max, "--fire-dt-start must not exceed --fire-dt-max");
+        o.method = gran::dem::prepare_method_from_name(method);
         gran::dem::set_threads(threads);
         gran::install_stop_signals();
         o.n = static_cast<std::size_t>(n);
@@ -58,7 +77,8 @@ int main(int argc, char** argv)
         std::ostringstream m;
         m.precision(6);
         m << "n " << n << " packing_fraction " << res.packing_fraction << " coordination " << res.coordination
-          << " sigma_xx " << res.sxx << " sigma_yy " << res.syy << " steps " << res.steps;
+          << " sigma_xx " << res.sxx << " sigma_yy " << res.syy << " force_ratio " << res.force_ratio
+          << (o.method == gran::dem::PrepareMethod::fire ? " iterations " : " steps ") << res.steps;
         tool.message(m.str());
     });
 }

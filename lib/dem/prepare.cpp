@@ -76,6 +76,110 @@ io::Configuration random_gas(const PrepareOptions& o)
     return c;
 }
 
+PrepareMethod prepare_method_from_name(const std::string& name)
+{
+    if (name == "fire") return PrepareMethod::fire;
+    if (name == "md") return PrepareMethod::md;
+    throw UsageError("--method must be 'fire' or 'md' (got '" + name + "')");
+}
+
+const char* prepare_method_name(PrepareMethod m) { return m == PrepareMethod::fire ? "fire" : "md"; }
+
+namespace {
+
+double grain_area(const System& s)
+{
+    double area = 0;
+    for (double r : s.a) area += M_PI * r * r;
+    return area;
+}
+
+/// Status lines at most every half second.
+class Throttle {
+public:
+    bool due()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - m_last < std::chrono::milliseconds(500)) return false;
+        m_last = now;
+        return true;
+    }
+
+private:
+    std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
+};
+
+/// Damped dynamics: both edges under overdamped stress control until static equilibrium.
+void prepare_md(System& s, const PrepareOptions& o, double dmean, PrepareResult& res,
+                const std::function<void(const std::string&)>& progress, const volatile std::sig_atomic_t* stop)
+{
+    const std::size_t n = s.size();
+    for (CellAxis* c : {&s.cx, &s.cy}) {
+        c->mode = CellAxis::Mode::stress_rate;
+        c->target = o.sigma3;
+        c->gain = o.rate_inertial / dmean; // I = rate <d> sqrt(rho / sigma3)
+    }
+    Throttle throttle;
+    double serr = 0, ke_ratio = 0, f_ratio = 0;
+    std::int64_t steps = 0;
+    for (;;) {
+        s.advance();
+        ++steps;
+        if (stop && *stop) throw Interrupted(*stop, "interrupted at preparation step " + std::to_string(steps));
+        if (steps % o.check_every) continue;
+        const Observables& ob = s.obs;
+        serr = std::max(std::abs(ob.sxx / o.sigma3 - 1), std::abs(ob.syy / o.sigma3 - 1));
+        ke_ratio = ob.ke / (static_cast<double>(n) * o.sigma3 * dmean * dmean);
+        f_ratio = ob.contacts ? (ob.sum_unbalanced / static_cast<double>(n)) / (ob.sum_fn / static_cast<double>(ob.contacts)) : 1.0;
+        if (serr < o.tol_stress && ke_ratio < o.tol_ke && f_ratio < o.tol_force) break;
+        if (progress && throttle.due()) {
+            std::ostringstream line;
+            line.precision(4);
+            line << "step " << steps << "  phi " << grain_area(s) / (s.cx.L * s.cy.L) << "  stress error " << serr
+                 << "  ke " << ke_ratio << "  force ratio " << f_ratio;
+            progress(line.str());
+        }
+        if (steps >= o.max_steps) {
+            std::ostringstream m;
+            m.precision(3);
+            m << "no equilibrium after " << steps << " steps (stress error " << serr << ", kinetic energy "
+              << ke_ratio << ", force ratio " << f_ratio << "); raise --max-steps or loosen the tolerances";
+            throw Failure(m.str());
+        }
+    }
+    s.cx.L1 = s.cy.L1 = 0;
+    res.steps = steps;
+    res.ke_ratio = ke_ratio;
+    res.force_ratio = f_ratio;
+}
+
+/// FIRE minimisation of U + sigma3 A over the positions and both cell lengths.
+void prepare_fire(System& s, const PrepareOptions& o, PrepareResult& res,
+                  const std::function<void(const std::string&)>& progress, const volatile std::sig_atomic_t* stop)
+{
+    FireGoal goal;
+    goal.sigma3 = o.sigma3;
+    goal.tol_stress = o.tol_stress;
+    goal.tol_force = o.tol_force;
+    Throttle throttle;
+    const double grains = grain_area(s);
+    auto report = [&](const FireStatus& st) {
+        if (!progress || !throttle.due()) return;
+        std::ostringstream line;
+        line.precision(3);
+        line << "iteration " << st.iterations << "  phi " << grains / (s.cx.L * s.cy.L) << "  stress error "
+             << st.stress_error << " (tol " << o.tol_stress << ")  force ratio " << st.force_ratio << " (tol "
+             << o.tol_force << ")";
+        progress(line.str());
+    };
+    FireStatus st = fire_minimise(s, o.fire, goal, report, stop);
+    res.steps = st.iterations;
+    res.ke_ratio = 0;
+    res.force_ratio = st.force_ratio;
+}
+
+} // namespace
+
 PrepareResult prepare(const PrepareOptions& o, const std::function<void(const std::string&)>& progress,
                       const volatile std::sig_atomic_t* stop)
 {
@@ -90,50 +194,12 @@ PrepareResult prepare(const PrepareOptions& o, const std::function<void(const st
     System s;
     s.p = o.params;
     s.p.mu = 0;
+    if (o.method == PrepareMethod::fire) s.p.zeta = 0; // a minimiser has no dynamics to damp
     s.p.dt = time_step_from_factor(o.dt_factor, rmin, s.p.k_n);
     s.load(gas);
-    for (CellAxis* c : {&s.cx, &s.cy}) {
-        c->mode = CellAxis::Mode::stress_rate;
-        c->target = o.sigma3;
-        c->gain = o.rate_inertial / dmean; // I = rate <d> sqrt(rho / sigma3)
-    }
     PrepareResult res;
-    auto t0 = std::chrono::steady_clock::now();
-    auto last = t0;
-    double serr = 0, ke_ratio = 0, f_ratio = 0;
-    std::int64_t steps = 0;
-    for (;;) {
-        s.advance();
-        ++steps;
-        if (stop && *stop) throw Interrupted(*stop, "interrupted at preparation step " + std::to_string(steps));
-        if (steps % o.check_every) continue;
-        const Observables& ob = s.obs;
-        serr = std::max(std::abs(ob.sxx / o.sigma3 - 1), std::abs(ob.syy / o.sigma3 - 1));
-        ke_ratio = ob.ke / (static_cast<double>(n) * o.sigma3 * dmean * dmean);
-        f_ratio = ob.contacts ? (ob.sum_unbalanced / static_cast<double>(n)) / (ob.sum_fn / static_cast<double>(ob.contacts)) : 1.0;
-        if (serr < o.tol_stress && ke_ratio < o.tol_ke && f_ratio < o.tol_force) break;
-        if (progress) {
-            auto now = std::chrono::steady_clock::now();
-            if (now - last > std::chrono::milliseconds(500)) {
-                last = now;
-                double area = 0;
-                for (double r : s.a) area += M_PI * r * r;
-                std::ostringstream line;
-                line.precision(4);
-                line << "step " << steps << "  phi " << area / (s.cx.L * s.cy.L) << "  stress error " << serr
-                     << "  ke " << ke_ratio << "  force ratio " << f_ratio;
-                progress(line.str());
-            }
-        }
-        if (steps >= o.max_steps) {
-            std::ostringstream m;
-            m.precision(3);
-            m << "no equilibrium after " << steps << " steps (stress error " << serr << ", kinetic energy "
-              << ke_ratio << ", force ratio " << f_ratio << "); raise --max-steps or loosen the tolerances";
-            throw Failure(m.str());
-        }
-    }
-    s.cx.L1 = s.cy.L1 = 0;
+    if (o.method == PrepareMethod::fire) prepare_fire(s, o, res, progress, stop);
+    else prepare_md(s, o, dmean, res, progress, stop);
     res.config = s.configuration();
     auto& c = res.config;
     std::fill(c.ix.begin(), c.ix.end(), 0);
@@ -142,15 +208,10 @@ PrepareResult prepare(const PrepareOptions& o, const std::function<void(const st
     c.has_reference = true;
     c.timestep = 0;
     c.time = 0;
-    double area = 0;
-    for (double r : s.a) area += M_PI * r * r;
-    res.steps = steps;
-    res.packing_fraction = area / c.box.area();
+    res.packing_fraction = grain_area(s) / c.box.area();
     res.coordination = 2.0 * static_cast<double>(s.obs.contacts) / static_cast<double>(n);
     res.sxx = s.obs.sxx;
     res.syy = s.obs.syy;
-    res.ke_ratio = ke_ratio;
-    res.force_ratio = f_ratio;
     return res;
 }
 

@@ -347,6 +347,19 @@ void System::check_rebuild(double max_disp2)
     if (2 * std::sqrt(max_disp2) + (1 - lambda) * R >= p.skin * lambda) rebuild();
 }
 
+void System::refresh_forces()
+{
+    // The largest displacement since the build (a max: the same for any thread count).
+    const double Lx = cx.L, Ly = cy.L;
+    double max_disp2 = 0;
+    for (std::size_t i = 0; i < size(); ++i) {
+        const double ux = (sx[i] - bsx[i]) * Lx, uy = (sy[i] - bsy[i]) * Ly;
+        max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
+    }
+    check_rebuild(max_disp2);
+    initial_forces();
+}
+
 // ------------------------------------------------------------------ forces
 
 void System::compute_forces(int stage)

@@ -117,6 +117,9 @@ public:
     void initial_forces();
     /// Rebuild the neighbour list now (wrap, sort, search, carry history).
     void rebuild();
+    /// After sx, sy or the cell lengths were changed from outside (a minimiser): rebuild the
+    /// neighbour list if the Verlet-skin criterion asks for it, then initial_forces().
+    void refresh_forces();
 
     /// Total momentum of the fluctuating velocities.
     void momentum(double& px, double& py) const;
