@@ -254,9 +254,11 @@ PrepareOptions small_preparation()
 }
 } // namespace
 
-TEST_CASE("isotropic stress control brings a gas to sigma3 in static equilibrium", "[dem][prepare]")
+TEST_CASE("isotropic stress control (--method md) brings a gas to sigma3 in static equilibrium", "[dem][prepare]")
 {
-    PrepareResult r = prepare(small_preparation());
+    PrepareOptions o = small_preparation();
+    o.method = PrepareMethod::md;
+    PrepareResult r = prepare(o);
     CHECK(r.sxx == Approx(1.0).margin(2e-3));
     CHECK(r.syy == Approx(1.0).margin(2e-3));
     CHECK(r.packing_fraction > 0.80); // a jammed frictionless packing
