@@ -2,7 +2,7 @@
 # umbrella targets. Tables go to bench/results/; work files to build/bench/.
 #   make bench         every benchmark (long: tens of minutes on 2 cores)
 #   make bench-quick   a reduced run time/error table and stability report (a few minutes)
-.PHONY: bench bench-quick bench-accuracy bench-accuracy-quick bench-stability bench-stability-quick
+.PHONY: bench bench-quick bench-accuracy bench-accuracy-quick bench-stability bench-stability-quick bench-prepare
 BENCH_TOOLS := tools $(B)/bench/curve_error $(B)/bench/stability
 bench-accuracy: $(BENCH_TOOLS)
 	CURVE_ERROR=$(B)/bench/curve_error bash bench/accuracy.sh $(BIN) bench/results/accuracy.txt build/bench/accuracy
@@ -13,7 +13,10 @@ bench-stability: $(BENCH_TOOLS)
 	bash bench/stability.sh $(BIN) $(B)/bench bench/results/stability.txt build/bench/stability
 bench-stability-quick: $(BENCH_TOOLS)
 	QUICK=1 bash bench/stability.sh $(BIN) $(B)/bench bench/results/stability-quick.txt build/bench/stability
-bench: bench-io bench-md bench-analysis bench-accuracy bench-stability
+# gran-prepare --method fire against md (issue 11): packings and the biaxial curves loaded from them.
+bench-prepare: tools $(B)/bench/packing_stats
+	bash bench/prepare.sh $(BIN) $(B)/bench build/bench/prepare bench/results/prepare.txt
+bench: bench-prepare bench-io bench-md bench-analysis bench-accuracy bench-stability
 	@echo; echo "bench: tables in bench/results/"; ls -l bench/results
 bench-quick: bench-io bench-accuracy-quick bench-stability-quick
 	@echo; echo "bench-quick: tables in bench/results/"
