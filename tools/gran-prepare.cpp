@@ -11,14 +11,15 @@ int main(int argc, char** argv)
     gran::cli::Tool tool("gran-prepare", "[OPTION]... -n N",
         "Prepare N disks (diameters uniform in [D_min, D_max], D_min = 1, D_max = 3 by default): a random gas in a\n"
         "square periodic cell, compressed isotropically without friction to sigma3 = 1 until static\n"
-        "equilibrium (stress error and unbalanced force below their tolerances). --method fire (the\n"
-        "default) minimises the enthalpy U + sigma3 A over the grain positions and both cell lengths\n"
-        "with FIRE 2.0; --method md runs damped dynamics with both edges under stress control (and\n"
-        "also waits for the kinetic energy to fall below --tol-ke). Writes the configuration (.gran\n"
-        "binary when the name ends in .gran, a LAMMPS text dump otherwise) with the reference box set\n"
-        "to the final box, zero image counters and the velocities (zero with fire); prints what it\n"
-        "reached on standard error.");
-    std::string method = "fire";
+        "equilibrium (stress error and unbalanced force below their tolerances). --method md (the\n"
+        "default) runs damped dynamics with both edges under stress control (and also waits for the\n"
+        "kinetic energy to fall below --tol-ke); --method fire minimises the enthalpy U + sigma3 A\n"
+        "over the grain positions and both cell lengths with FIRE 2.0, about ten times faster, with\n"
+        "slightly looser packings (see docs/dem.md). Writes the configuration (.gran binary when the\n"
+        "name ends in .gran, a LAMMPS text dump otherwise) with the reference box set to the final\n"
+        "box, zero image counters and the velocities (zero with fire); prints what it reached on\n"
+        "standard error.");
+    std::string method = "md";
     long n = 0;
     int threads = 1;
     std::string output;
@@ -31,7 +32,7 @@ int main(int argc, char** argv)
     tool.option("kn-level", kn_level, "KAPPA", "stiffness level k_n / sigma3");
     tool.option("kt-ratio", o.params.kt_ratio, "R", "k_t / k_n");
     tool.option("damping", o.params.zeta, "ZETA", "normal viscous damping, fraction of critical");
-    tool.option("method", method, "M", "fire (enthalpy minimisation) or md (damped dynamics)");
+    tool.option("method", method, "M", "md (damped dynamics) or fire (enthalpy minimisation)");
     tool.option("gas-fraction", o.phi0, "PHI", "packing fraction of the initial random gas");
     tool.option("tol-stress", o.tol_stress, "T", "equilibrium: |sigma_aa / sigma3 - 1| below T on both axes");
     tool.option("tol-force", o.tol_force, "T", "equilibrium: mean |net force| / mean contact force below T");

@@ -1,6 +1,6 @@
 // Preparation protocol: a random loose gas of disks in a square periodic cell,
 // compressed isotropically without friction to sigma3 until static equilibrium,
-// by FIRE minimisation of the enthalpy (default) or by damped dynamics.
+// by damped dynamics (default) or by FIRE minimisation of the enthalpy.
 #pragma once
 #include <csignal>
 #include <cstdint>
@@ -20,7 +20,7 @@ PrepareMethod prepare_method_from_name(const std::string& name);
 const char* prepare_method_name(PrepareMethod m);
 
 struct PrepareOptions {
-    PrepareMethod method = PrepareMethod::fire;
+    PrepareMethod method = PrepareMethod::md; ///< fire is ~10x faster, but its packings are looser (docs/dem.md)
     std::size_t n = 1000;
     std::uint64_t seed = 1;
     double d_min = 1, d_max = 3;    ///< diameters uniform in [d_min, d_max]

@@ -213,5 +213,6 @@ TEST_CASE("the preparation method is chosen by name", "[dem][prepare]")
     CHECK(prepare_method_from_name("fire") == PrepareMethod::fire);
     CHECK(prepare_method_from_name("md") == PrepareMethod::md);
     CHECK_THROWS_AS(prepare_method_from_name("lbfgs"), UsageError);
-    CHECK(PrepareOptions{}.method == PrepareMethod::fire); // the default
+    // The default stays md: FIRE's packings are measurably looser (bench/results/prepare.txt).
+    CHECK(PrepareOptions{}.method == PrepareMethod::md);
 }
