@@ -17,3 +17,10 @@ bench: bench-io bench-md bench-analysis bench-accuracy bench-stability
 	@echo; echo "bench: tables in bench/results/"; ls -l bench/results
 bench-quick: bench-io bench-accuracy-quick bench-stability-quick
 	@echo; echo "bench-quick: tables in bench/results/"
+
+# The time step and integrator of the study, chosen on the study's own results:
+# the summary keys of SCALE=acc-INTEGRATOR-C against the current default (gear-0.1).
+.PHONY: bench-accuracy-exponents
+ACC_SETTINGS ?= verlet-0.3 verlet-0.4 gear-0.15
+bench-accuracy-exponents: tools
+	bash bench/accuracy_exponents.sh bench/results/accuracy-exponents.txt gear-0.1 $(ACC_SETTINGS)

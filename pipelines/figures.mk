@@ -36,12 +36,21 @@ PIPE_FIG ?= figures/$(SCALE)
 #   P_BIG_MAP_LEVEL      level of the large sample's maps (fig2)
 #   P_FIG3_EPS P_FIG3_W  fig3's window on the shipped 2 500-grain sample
 #   P_THREADS            threads per DEM job (make -j runs jobs side by side)
+#   P_KEEP_UNTIL P_KEEP_EVERY  pass 1 keeps checkpoints every P_KEEP_EVERY up to eps1 =
+#                        P_KEEP_UNTIL (where the stages lie), then every P_CKPT_EVERY:
+#                        a window then re-runs at most P_KEEP_EVERY of strain
+#   P_INTEGRATOR P_DT    integrator and time-step factor of the biaxial runs
+#                        (empty: gran-biaxial's defaults)
+#   P_PREP               extra gran-prepare options
+#   P_SAMPLE_DIR         where the prepared samples go (scales may share them)
 ifneq ($(filter $(SCALE),paper paper1),)
 P_I := 5e-5
-P_EPS := 0.025
+P_EPS := 0.015
 P_CURVE_EVERY := 5e-5
 P_SMOOTH := 1e-3
 P_CKPT_EVERY := 1e-3
+P_KEEP_UNTIL := 0.011
+P_KEEP_EVERY := 2.5e-4
 P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
 P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 P_N := 10000
@@ -65,6 +74,8 @@ P_EPS := 0.02
 P_CURVE_EVERY := 5e-4
 P_SMOOTH := 1e-3
 P_CKPT_EVERY := 4e-3
+P_KEEP_UNTIL := 0.01
+P_KEEP_EVERY := 1e-3
 P_DIV_DELTAS := 0.8 0.5 0.2
 P_SHEAR_DELTAS := 0.8 0.5 0.3 0.15 0
 P_FIG7_WINDOWS := 5e-6 1e-4 2.4e-3
@@ -85,8 +96,30 @@ P_SHEAR_DELTAS := 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 P_MAP_LEVEL := 4
 P_BIG_MAP_LEVEL := 4
 P_THREADS := 1
+else ifneq ($(filter acc-%,$(SCALE)),)
+# The exponent accuracy benchmark (make bench-accuracy-exponents): SCALE=acc-INTEGRATOR-C
+# runs the paper's physics on 16 samples of 2 500 grains (shared by every setting)
+# with that integrator and time-step factor; its figures stay under out/.
+P_NSAMP := 16
+P_N := 2500
+P_I := 5e-5
+P_EPS := 0.013
+P_CURVE_EVERY := 5e-5
+P_SMOOTH := 1e-3
+P_CKPT_EVERY := 1e-3
+P_KEEP_UNTIL := 0.011
+P_KEEP_EVERY := 2.5e-4
+P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
+P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
+P_MAP_LEVEL := 4
+P_BIG_MAP_LEVEL := 4
+P_THREADS := 1
+P_INTEGRATOR := $(word 2,$(subst -, ,$(SCALE)))
+P_DT := $(word 3,$(subst -, ,$(SCALE)))
+P_SAMPLE_DIR := out/acc-samples
+PIPE_FIG := out/$(SCALE)/figures
 else ifneq ($(filter fig% figures pipe-%,$(MAKECMDGOALS)),)
-$(error SCALE must be quick, paper, paper1 or tiny (got '$(SCALE)'))
+$(error SCALE must be quick, paper, paper1, tiny or acc-INTEGRATOR-C (got '$(SCALE)'))
 endif
 ifeq ($(P_NSAMP),1)
 ifneq ($(filter fig5 fig6 fig7 figures,$(MAKECMDGOALS)),)
@@ -109,7 +142,8 @@ P_SAMPLES := $(shell seq -f 's%02g' 1 $(P_NSAMP))
 P_MAP_SAMPLE := s01
 P_BIG := $(if $(P_BIG_N),big,s01)
 P_FIG7_SAMPLES := $(if $(P_BIG_N),big,$(P_SAMPLES))
-P_DEM := --inertial $(P_I)
+P_SAMPLE_DIR ?= $(P_O)/samples
+P_DEM := --inertial $(P_I) $(if $(P_INTEGRATOR),--integrator $(P_INTEGRATOR)) $(if $(P_DT),--dt-factor $(P_DT))
 
 # Tools: order-only prerequisites, so relinking a tool does not re-run an ensemble.
 P_T = $(foreach t,$1,$(BIN)/gran-$t)
@@ -137,16 +171,15 @@ P_CURVES := $(P_SAMPLES:%=$(P_O)/run/%/curve.txt)
 # --- pass 1: samples and curves ----------------------------------------------
 # $(call p_sample,NAME,N,SEED)
 define p_sample
-$(P_O)/samples/$1.gran: | $(call P_T,prepare)
+$(P_SAMPLE_DIR)/$1.gran: | $(call P_T,prepare)
 	@mkdir -p $$(@D)
-	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3 -o $$@ -q
-$(P_O)/samples/$1.info: $(call p_deps,$(P_O)/samples/$1.gran) | $(call P_T,convert)
+	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3 $(P_PREP) -o $$@ -q
+$(P_SAMPLE_DIR)/$1.info: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,convert)
 	$(BIN)/gran-convert --info $$< -o $$@
-$(P_O)/run/$1/curve.txt: $(call p_deps,$(P_O)/samples/$1.gran) | $(call P_T,biaxial)
+$(P_O)/run/$1/curve.txt: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,biaxial)
 	rm -rf $(P_O)/run/$1 && mkdir -p $(P_O)/run/$1/ckpt
-	$$(LAUNCH) $(BIN)/gran-biaxial $$< --until $(P_EPS) --curve $$@ --curve-every $(P_CURVE_EVERY) \
-	    --checkpoint $(P_O)/run/$1/last.ckpt --checkpoint-every $(P_CKPT_EVERY) \
-	    --keep-checkpoints $(P_O)/run/$1/ckpt --threads $(P_THREADS) $(P_DEM) -q
+	$$(LAUNCH) bash pipelines/pass1.sh $(BIN) $$< $(P_O)/run/$1 $(P_EPS) $(P_CURVE_EVERY) $(P_CKPT_EVERY) \
+	    "$(P_KEEP_UNTIL)" "$(P_KEEP_EVERY)" $(P_THREADS) $(P_DEM)
 endef
 $(foreach s,$(P_SAMPLES),$(eval $(call p_sample,$s,$(P_N),$(shell echo $$(( $(P_SEED0) + 10#$(s:s%=%) ))))))
 $(if $(P_BIG_N),$(eval $(call p_sample,big,$(P_BIG_N),$(P_BIG_SEED))))
@@ -164,7 +197,7 @@ $(P_O)/stages.stamp: $(call p_deps,$(P_O)/curves/peaks.txt) pipelines/stages.sh
 # A stage file changes only with its value; the stamp (order-only) keeps it current.
 $(P_STAGE_FILES): | $(P_O)/stages.stamp
 	$(P_STAGES_SH)
-$(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_O)/samples/%.info))
+$(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.info))
 	awk '$$1 == "diameter_max" && $$2 > m { m = $$2 } END { print m }' $(P_IN) > $@.tmp && mv $@.tmp $@
 
 # --- pass 2: windows ---------------------------------------------------------
@@ -172,7 +205,7 @@ $(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_O)/samples/%.info))
 # coarse-grained table, its null-test table, and a map at level $4 (MAP-kK.txt).
 define p_window
 $(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
-	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_O)/samples/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) $(P_DEM)
+	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_SAMPLE_DIR)/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) $(P_DEM)
 $(P_O)/cg/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) $$< -o $$@
@@ -206,6 +239,10 @@ endef
 $(foreach k,cg null,$(foreach w,$(P_DIV_WINS) $(P_SHEAR_WINS),$(eval $(call p_mean,$k,$w,$(P_SAMPLES)))))
 $(foreach w,$(P_FIG7_WINS),$(eval $(call p_mean,cg,$w,$(P_FIG7_SAMPLES))))
 p_means = $(foreach w,$2,$(P_O)/mean/$1/$w.txt)
+
+# The prepared samples alone (the accuracy benchmark shares them between scales).
+.PHONY: acc-samples
+acc-samples: $(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran)
 
 # Every window that does not wait for the shear fit, with its tables and maps, and
 # the curves: one sample through both passes (make SCALE=paper1 pipe-windows).

@@ -16,6 +16,11 @@ gp() {
     for fmt in png pdf; do
         gnuplot -e "fmt='$fmt'; out='$figdir/.$fig.tmp.$fmt'; dir='$dat'; $vars" \
             "$here/common.gp" "$here/$script"
+        # Cairo stamps the PDF with its creation time; a fixed date of the same
+        # length (the cross-reference offsets stay valid) makes reruns byte-identical.
+        if [ "$fmt" = pdf ]; then
+            LC_ALL=C perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:20000101000000Z)}g' "$figdir/.$fig.tmp.pdf"
+        fi
         mv "$figdir/.$fig.tmp.$fmt" "$figdir/$fig.$fmt"
     done
 }

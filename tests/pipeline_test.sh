@@ -128,8 +128,15 @@ other=$(grep "window.sh" "$tmp/plan4" | { grep -v -e "/stages/d" -e "/stages/cv 
 rm "$tmp/out/win/s02/d0.5-w5e-6.tri"
 "${mk[@]}" figures > "$tmp/log2" 2>&1
 nw=$(grep -c "window.sh" "$tmp/log2" || true)
-[ "$nw" = 1 ] && grep -q "fig4.png\|fig4 " "$tmp/log2" && ! grep -q -e "gran-biaxial" -e "fig1 " -e "fig7 " "$tmp/log2" &&
+[ "$nw" = 1 ] && grep -q "fig4.png\|fig4 " "$tmp/log2" && ! grep -q -e "gran-biaxial" -e "pass1.sh" -e "fig1 " -e "fig7 " "$tmp/log2" &&
     ok "deleting one window recomputes it and its figures only" || bad "after deleting one window: $nw windows, $(grep -c . "$tmp/log2") commands"
+
+# A figure drawn again is the same file, PDF included (no creation date in it).
+cp "$tmp/fig/fig1.pdf" "$tmp/fig1-first.pdf"
+sleep 1
+rm "$tmp/fig/fig1.pdf" "$tmp/fig/fig1.png"
+"${mk[@]}" fig1 > "$tmp/log3" 2>&1
+cmp -s "$tmp/fig1-first.pdf" "$tmp/fig/fig1.pdf" && ok "a redrawn PDF is byte-identical" || bad "a redrawn fig1.pdf differs from the first"
 
 if [ "$fails" -gt 0 ]; then echo "pipeline: $fails failed" >&2; exit 1; fi
 echo "pipeline: all passed"

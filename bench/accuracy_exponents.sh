@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Run time against error on what the figures report (issue 11, section 2): the
+# study's analysis (SCALE=acc-INTEGRATOR-C of pipelines/figures.mk: 16 samples of
+# 2 500 grains at the paper's physics, the same samples for every setting) run at
+# the current default and at faster candidates; each summary key is compared with
+# the reference setting's, in units of the reference's statistical error.
+#
+#   bench/accuracy_exponents.sh OUT_TABLE REFERENCE SETTING...
+#   (a setting is INTEGRATOR-C, for example gear-0.1; make -j$JOBS per setting)
+set -euo pipefail
+out=$1 ref=$2
+shift 2
+settings=("$ref" "$@")
+jobs=${JOBS:-2}
+# The shared samples first, so that no setting's CPU time includes them.
+make -s -j"$jobs" SCALE=acc-"$ref" acc-samples
+for s in "${settings[@]}"; do
+    f=out/acc-$s/cpu.txt
+    if [ ! -f "$f" ] || [ ! -f "out/acc-$s/figures/summary.txt" ]; then
+        # CPU of every process the make runs (user + system), and its wall time.
+        /usr/bin/time -f '%e %U %S' -o "$f.tmp" make -s -j"$jobs" SCALE=acc-"$s" out/acc-"$s"/figures/summary.txt
+        mv "$f.tmp" "$f"
+    fi
+done
+keys="eps_cv eps_peak rho_v nu_v rho_s nu_s eps_cs"
+{
+    echo "# Exponent accuracy: the study's analysis on 16 samples of 2 500 grains (I = 5e-5, mu = 1),"
+    echo "# one row per setting; value(err) of each summary key, and its shift from the reference"
+    echo "# ($ref) in units of the reference's error. Produced by: make bench-accuracy-exponents"
+    echo "# setting cpu_s wall_s $(for k in $keys; do printf '%s %s_err %s_shift ' "$k" "$k" "$k"; done)max_shift"
+    for s in "${settings[@]}"; do
+        read -r wall user sys < "out/acc-$s/cpu.txt"
+        awk -v s="$s" -v wall="$wall" -v cpu="$(awk -v u="$user" -v y="$sys" 'BEGIN { print u + y }')" -v keys="$keys" '
+            FNR == 1 { f++ }
+            /^#/ || NF < 3 { next }
+            f == 1 { rv[$1] = $2; re[$1] = $3 }
+            f == 2 { v[$1] = $2; e[$1] = $3 }
+            END {
+                n = split(keys, k, " "); line = s " " cpu " " wall; mx = 0
+                for (i = 1; i <= n; i++) {
+                    sh = re[k[i]] > 0 ? (v[k[i]] - rv[k[i]]) / re[k[i]] : 0
+                    if ((sh < 0 ? -sh : sh) > mx) mx = (sh < 0 ? -sh : sh)
+                    line = line sprintf(" %.5g %.3g %+.2f", v[k[i]], e[k[i]], sh)
+                }
+                print line sprintf(" %.2f", mx)
+            }' "out/acc-$ref/figures/summary.txt" "out/acc-$s/figures/summary.txt"
+    done
+} > "$out.tmp"
+mv "$out.tmp" "$out"
+column -t "$out" | sed 's/^/  /' >&2 || true
