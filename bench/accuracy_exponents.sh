@@ -16,6 +16,7 @@ jobs=${JOBS:-2}
 make -s -j"$jobs" SCALE=acc-"$ref" acc-samples
 for s in "${settings[@]}"; do
     f=out/acc-$s/cpu.txt
+    mkdir -p "out/acc-$s"
     if [ ! -f "$f" ] || [ ! -f "out/acc-$s/figures/summary.txt" ]; then
         # CPU of every process the make runs (user + system), and its wall time.
         /usr/bin/time -f '%e %U %S' -o "$f.tmp" make -s -j"$jobs" SCALE=acc-"$s" out/acc-"$s"/figures/summary.txt

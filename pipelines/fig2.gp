@@ -16,7 +16,7 @@ do for [i=0:2] {
     if (i == 2) { set colorbox user origin 0.92,0.2 size 0.015,0.6; set cblabel sprintf('δγ (δε_w = %g)', win) }
     mapfile = sprintf('%s/map%d.dat', dir, i)
     @map_range
-    plot mapfile @map_using w boxxy fc palette
+    plot mapfile @map_using @map_style
     unset ylabel
     set format y ''
 }

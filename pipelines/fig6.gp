@@ -40,5 +40,5 @@ set colorbox
 set cblabel 'δγ'
 mapfile = dir.'/map.dat'
 @map_range
-plot mapfile @map_using w boxxy fc palette
+plot mapfile @map_using @map_style
 unset multiplot

@@ -1,5 +1,7 @@
-# A gran-cg map (cx cy ... at level K, "# cellsize Wx Wy") as boxes for gnuplot's
-# boxxy: columns x y dx dy value (the cell's centre, half widths, the field). Without
+# A gran-cg map (cx cy ... at level K, "# cellsize Wx Wy") as the full 2^K x 2^K
+# grid for gnuplot's `with image`: columns x y dx dy value (the cell's centre, half
+# widths, the field), rows in scan order (x fastest); an empty cell (no triangle's
+# centroid in it) has the value NaN, which the image leaves transparent. Without
 # a cellsize line the cell is found from cx cy on the 2^K x 2^K grid of the cell.
 # usage: awk -v level=K -v field=div|shear -f map.awk MAP
 /^# cellsize / { cwx = $3; cwy = $4; next }
@@ -26,10 +28,15 @@ END {
     wx = lx / nc; wy = ly / nc
     print "# cell " lx " " ly
     print "# origin " x0 " " y0
+    print "# empty " nc * nc - m
     print "# x y dx dy " field
     for (i = 1; i <= m; i++) {
         ix = int((X[i] - x0) / wx); iy = int((Y[i] - y0) / wy)
         if (ix >= nc) ix = nc - 1; if (iy >= nc) iy = nc - 1
-        printf "%.8g %.8g %.8g %.8g %.8g\n", x0 + (ix + 0.5) * wx, y0 + (iy + 0.5) * wy, wx / 2, wy / 2, V[i]
+        G[ix, iy] = V[i]
     }
+    for (iy = 0; iy < nc; iy++)
+        for (ix = 0; ix < nc; ix++)
+            printf "%.8g %.8g %.8g %.8g %s\n", x0 + (ix + 0.5) * wx, y0 + (iy + 0.5) * wy, wx / 2, wy / 2,
+                ((ix, iy) in G) ? sprintf("%.8g", G[ix, iy]) : "NaN"
 }

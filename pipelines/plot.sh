@@ -43,7 +43,7 @@ interp() {
 }
 # percentile P FILE COL: the P-th percentile of a column of numbers.
 percentile() {
-    awk -v k="$3" '!/^#/ && NF { print ($k < 0 ? -$k : $k) }' "$2" | sort -g |
+    awk -v k="$3" '!/^#/ && NF && $k != "NaN" { print ($k < 0 ? -$k : $k) }' "$2" | sort -g |
         awk -v p="$1" '{ v[NR] = $1 } END { i = int(p / 100 * NR); if (i < 1) i = 1; print v[i] }'
 }
 stage() { cat "$out/stages/$1"; }
