@@ -46,6 +46,26 @@ keys="eps_cv eps_peak rho_v nu_v rho_s nu_s eps_cs"
                 print line sprintf(" %.2f", mx)
             }' "out/acc-$ref/figures/summary.txt" "out/acc-$s/figures/summary.txt"
     done
+    # The ensemble-mean maxima move by whole curve bins (P_CURVE_EVERY) and the shift
+    # of any key between two settings includes the chaotic divergence of the
+    # trajectories. The bias itself is measured on the samples paired: each sample's
+    # own eps_cv and eps_peak (its smoothed curve, as for the ensemble), the mean
+    # difference from the reference over the samples and its standard error.
+    echo "#"
+    echo "# paired per-sample shifts from $ref (mean over samples +- standard error):"
+    echo "# setting d_eps_cv d_eps_cv_err d_eps_peak d_eps_peak_err"
+    for s in "${settings[@]}"; do
+        for c in out/acc-"$ref"/run/s*/curve.txt; do
+            d=${c#out/acc-"$ref"/}
+            for t in "$ref" "$s"; do
+                awk -v de=5e-5 -v smooth=1e-3 -v mean=/dev/null -f pipelines/ensemble_curve.awk "out/acc-$t/$d" |
+                    awk '$1 == "eps_cv" { cv = $2 } $1 == "eps_peak" { pk = $2 } END { printf "%s %s ", cv, pk }'
+            done
+            echo
+        done | awk -v s="$s" '{ a = $3 - $1; b = $4 - $2; sa += a; qa += a * a; sb += b; qb += b * b; n++ }
+            END { ma = sa / n; mb = sb / n
+                  printf "%s %.3g %.3g %.3g %.3g\n", s, ma, sqrt((qa / n - ma * ma) / (n - 1)), mb, sqrt((qb / n - mb * mb) / (n - 1)) }'
+    done
 } > "$out.tmp"
 mv "$out.tmp" "$out"
-column -t "$out" | sed 's/^/  /' >&2 || true
+grep -v "^# [A-Z(]" "$out" | column -t | sed 's/^/  /' >&2 || true

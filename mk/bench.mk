@@ -20,7 +20,9 @@ bench-quick: bench-io bench-accuracy-quick bench-stability-quick
 
 # The time step and integrator of the study, chosen on the study's own results:
 # the summary keys of SCALE=acc-INTEGRATOR-C against the current default (gear-0.1).
+# gear-0.099 is the control: as accurate as the reference but on another chaotic
+# trajectory, so its shifts show how far two equally good settings differ.
 .PHONY: bench-accuracy-exponents
-ACC_SETTINGS ?= verlet-0.3 verlet-0.4 gear-0.15
+ACC_SETTINGS ?= verlet-0.3 verlet-0.4 gear-0.15 gear-0.099
 bench-accuracy-exponents: tools
 	bash bench/accuracy_exponents.sh bench/results/accuracy-exponents.txt gear-0.1 $(ACC_SETTINGS)
