@@ -53,6 +53,10 @@ P_KEEP_UNTIL := 0.011
 P_KEEP_EVERY := 2.5e-4
 P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
 P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
+# Velocity Verlet at c = 0.3: 2.5 times less CPU than Gear at c = 0.1 for shifts
+# within those of an equally accurate twin run (bench/results/accuracy-exponents.txt).
+P_INTEGRATOR := verlet
+P_DT := 0.3
 P_N := 10000
 P_MAP_LEVEL := 5
 P_THREADS := 1
@@ -96,6 +100,8 @@ P_SHEAR_DELTAS := 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 P_MAP_LEVEL := 4
 P_BIG_MAP_LEVEL := 4
 P_THREADS := 1
+P_INTEGRATOR := verlet
+P_DT := 0.3
 else ifneq ($(filter acc-%,$(SCALE)),)
 # The exponent accuracy benchmark (make bench-accuracy-exponents): SCALE=acc-INTEGRATOR-C
 # runs the paper's physics on 16 samples of 2 500 grains (shared by every setting)
