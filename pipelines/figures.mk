@@ -123,6 +123,7 @@ P_THREADS := 1
 P_INTEGRATOR := $(word 2,$(subst -, ,$(SCALE)))
 P_DT := $(word 3,$(subst -, ,$(SCALE)))
 P_SAMPLE_DIR := out/acc-samples
+P_PREP := --method md
 PIPE_FIG := out/$(SCALE)/figures
 else ifneq ($(filter fig% figures pipe-%,$(MAKECMDGOALS)),)
 $(error SCALE must be quick, paper, paper1, tiny or acc-INTEGRATOR-C (got '$(SCALE)'))
