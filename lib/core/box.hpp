@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/error.hpp"
 #include "core/vec2.hpp"
 
 namespace gran {
@@ -29,16 +30,25 @@ struct Box {
 
 /// Wrap one coordinate into [lo, lo+l), updating its image counter so that
 /// x + image*l is unchanged (up to rounding of the subtraction).
+/// Throws Failure when the new counter would leave the 32-bit range (a coordinate
+/// billions of cells away, or a box so thin that x/l overflows): the readers refuse
+/// such input first, so this only guards the arithmetic.
 inline void wrap_coordinate(double& x, std::int32_t& image, double lo, double l)
 {
-    double shift = std::floor((x - lo) / l);
+    const double shift = std::floor((x - lo) / l);
+    if (!(std::abs(shift) < 4294967296.0))
+        throw Failure("a coordinate is too far outside the box for a 32-bit image counter");
+    std::int64_t moved = image;
     if (shift != 0) {
         x -= shift * l;
-        image += static_cast<std::int32_t>(shift);
+        moved += static_cast<std::int64_t>(shift);
     }
     // Rounding can leave x == lo + l exactly; fold it onto the lower edge.
-    if (x >= lo + l) { x -= l; image += 1; }
-    if (x < lo) { x += l; image -= 1; }
+    if (x >= lo + l) { x -= l; moved += 1; }
+    if (x < lo) { x += l; moved -= 1; }
+    if (moved < INT32_MIN || moved > INT32_MAX)
+        throw Failure("a coordinate is too far outside the box for a 32-bit image counter");
+    image = static_cast<std::int32_t>(moved);
 }
 
 } // namespace gran

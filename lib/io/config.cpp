@@ -41,12 +41,50 @@ ConfigFormat format_from_extension(const std::string& path)
     return ends(".gran") ? ConfigFormat::binary : ConfigFormat::text;
 }
 
+namespace {
+
+/// A grain more than 1e9 cells from the box, or one whose image counter plus the wrap
+/// into the box would leave the 32-bit range, is corrupt, not a grain.
+bool coordinate_in_range(double x, std::int64_t image, double lo, double l)
+{
+    const double cells = std::floor((x - lo) / l);
+    const double moved = static_cast<double>(image) + cells;
+    return std::abs(cells) <= 1e9 && moved >= -2147483648.0 && moved <= 2147483647.0;
+}
+
+/// "" when the box can hold grains, else what is wrong with it.
+std::string box_problem(const Box& b)
+{
+    if (!(std::isfinite(b.xlo) && std::isfinite(b.xhi) && std::isfinite(b.ylo) && std::isfinite(b.yhi)))
+        return "box bounds are not finite";
+    if (!(b.xhi > b.xlo) || !(b.yhi > b.ylo)) return "box bounds are inverted or empty";
+    // Bounds near the largest doubles give an infinite length (cell inf).
+    if (!std::isfinite(b.lx()) || !std::isfinite(b.ly())) return "box length is not finite";
+    return "";
+}
+
+/// "" when grain i fits its box, else what is wrong with it.
+std::string grain_extent_problem(const Configuration& c, std::size_t i)
+{
+    const Box& b = c.box;
+    if (!coordinate_in_range(c.x[i], c.ix[i], b.xlo, b.lx()) || !coordinate_in_range(c.y[i], c.iy[i], b.ylo, b.ly()))
+        return "grain " + std::to_string(c.id[i]) + ": position (" + to_text(c.x[i]) + ", " + to_text(c.y[i]) +
+               ") with image (" + std::to_string(c.ix[i]) + ", " + std::to_string(c.iy[i]) +
+               ") is absurdly far outside the box";
+    if (!(2 * c.radius[i] < std::min(b.lx(), b.ly())))
+        return "grain " + std::to_string(c.id[i]) + ": diameter " + to_text(2 * c.radius[i]) +
+               " is not smaller than the box (" + to_text(b.lx()) + " x " + to_text(b.ly()) + ")";
+    return "";
+}
+
+} // namespace
+
 void validate(const Configuration& c, const std::string& source)
 {
     const Box& b = c.box;
-    if (!(std::isfinite(b.xlo) && std::isfinite(b.xhi) && std::isfinite(b.ylo) && std::isfinite(b.yhi)))
-        throw InputError(source, 0, "box bounds are not finite");
-    if (!(b.xhi > b.xlo) || !(b.yhi > b.ylo)) throw InputError(source, 0, "box bounds are inverted or empty");
+    if (auto why = box_problem(b); !why.empty()) throw InputError(source, 0, why);
+    if (c.has_reference)
+        if (auto why = box_problem(c.reference); !why.empty()) throw InputError(source, 0, "reference " + why);
     std::unordered_set<std::int64_t> seen;
     seen.reserve(c.size() * 2);
     for (std::size_t i = 0; i < c.size(); ++i) {
@@ -58,6 +96,7 @@ void validate(const Configuration& c, const std::string& source)
             throw InputError(source, 0, "grain " + std::to_string(c.id[i]) + ": velocity is not finite");
         if (!seen.insert(c.id[i]).second)
             throw InputError(source, 0, "duplicate grain id " + std::to_string(c.id[i]));
+        if (auto why = grain_extent_problem(c, i); !why.empty()) throw InputError(source, 0, why);
     }
 }
 
@@ -147,11 +186,13 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
     double bounds[3][2] = {{0, 1}, {0, 1}, {-0.5, 0.5}};
     for (int d = 0; d < 3; ++d) {
         words_of(in.expect("box bounds"), w);
-        if (w.size() < 2 || !parse_double(w[0], bounds[d][0]) || !parse_double(w[1], bounds[d][1]))
+        // Three numbers are a triclinic tilt (LAMMPS writes them only with 'xy xz yz').
+        if (w.size() != 2 || !parse_double(w[0], bounds[d][0]) || !parse_double(w[1], bounds[d][1]))
             in.fail("box bounds must be two finite numbers");
         if (d < 2 && !(bounds[d][1] > bounds[d][0])) in.fail("box bounds are inverted or empty");
     }
     c.box = {bounds[0][0], bounds[0][1], bounds[1][0], bounds[1][1]};
+    if (auto why = box_problem(c.box); !why.empty()) in.fail(why);
     line = in.expect("'ITEM: ATOMS'");
     if (!starts_with(line, "ITEM: ATOMS")) in.fail("expected 'ITEM: ATOMS id type x y radius ...'");
     words_of(line.substr(11), w);
@@ -206,7 +247,8 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
         c.radius[j] = r;
         auto image = [&](int col) -> std::int32_t {
             double m = v[col];
-            if (m != std::floor(m) || std::abs(m) > 2e9) in.fail("image counter is not an integer");
+            if (m != std::floor(m)) in.fail("image counter is not an integer");
+            if (m < -2147483648.0 || m > 2147483647.0) in.fail("image counter " + to_text(m) + " is outside the 32-bit range");
             return static_cast<std::int32_t>(m);
         };
         if (images_given) {
@@ -236,6 +278,9 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
             c.y[j] = yy;
             c.iy[j] = c_yu >= 0 ? m : c.iy[j] + m;
         }
+        if (!(2 * r < std::min(lx, ly)) ||
+            !coordinate_in_range(c.x[j], c.ix[j], c.box.xlo, lx) || !coordinate_in_range(c.y[j], c.iy[j], c.box.ylo, ly))
+            in.fail(grain_extent_problem(c, j));
         if (c.has_velocities) {
             c.vx[j] = v[c_vx];
             c.vy[j] = v[c_vy];
@@ -264,14 +309,15 @@ void write_text_dump(std::ostream& out, const Configuration& c)
     s += "\nITEM: BOX BOUNDS pp pp pp\n";
     append_number(s, c.box.xlo); s += ' '; append_number(s, c.box.xhi); s += '\n';
     append_number(s, c.box.ylo); s += ' '; append_number(s, c.box.yhi); s += '\n';
-    s += "-0.5 0.5\nITEM: ATOMS id type x y radius ix iy";
+    // z (always 0) as LAMMPS writes it in 2D: readers such as ASE's need all three coordinates.
+    s += "-0.5 0.5\nITEM: ATOMS id type x y z radius ix iy";
     if (c.has_velocities) s += " vx vy omegaz";
     s += '\n';
     for (std::size_t i = 0; i < c.size(); ++i) {
         append_number(s, c.id[i]); s += ' ';
         append_number(s, static_cast<std::int64_t>(c.type[i])); s += ' ';
         append_number(s, c.x[i]); s += ' ';
-        append_number(s, c.y[i]); s += ' ';
+        append_number(s, c.y[i]); s += " 0 ";
         append_number(s, c.radius[i]); s += ' ';
         append_number(s, static_cast<std::int64_t>(c.ix[i])); s += ' ';
         append_number(s, static_cast<std::int64_t>(c.iy[i]));
@@ -410,8 +456,6 @@ Configuration parse_binary(std::string_view data, const std::string& source)
     }
     if (!std::isfinite(c.time)) fail("time is not finite");
     validate(c, source);
-    if (c.has_reference && !(c.reference.xhi > c.reference.xlo && c.reference.yhi > c.reference.ylo))
-        fail("reference box is inverted or empty");
     return c;
 }
 

@@ -8,6 +8,10 @@
 
 namespace gran::io {
 
+namespace {
+constexpr std::size_t binary_sniff_bytes = 1 << 20, max_input_bytes = std::size_t{1} << 30;
+} // namespace
+
 std::string read_all(const std::string& path)
 {
     const bool is_stdin = path == "-";
@@ -16,7 +20,20 @@ std::string read_all(const std::string& path)
     std::string data;
     char buf[1 << 16];
     std::size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, got);
+    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) {
+        data.append(buf, got);
+        // Binary data without one of the project's magics is refused by every parser
+        // from its first bytes: read no more of it (an endless /dev/zero would otherwise
+        // fill the memory).
+        if (data.size() >= binary_sniff_bytes && data.size() - got < binary_sniff_bytes &&
+            data.compare(0, 8, "GRANCONF") != 0 && data.compare(0, 8, "GRANCKPT") != 0 &&
+            data.find('\0') != std::string::npos)
+            break;
+        if (data.size() > max_input_bytes) {
+            if (!is_stdin) std::fclose(f);
+            throw InputError(path, 0, "input is larger than 1 GiB (no input of these tools is that large)");
+        }
+    }
     bool failed = std::ferror(f);
     int err = errno;
     if (!is_stdin) std::fclose(f);
