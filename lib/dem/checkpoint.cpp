@@ -7,11 +7,15 @@
 
 #include <bit>
 #include <cmath>
+#include <algorithm>
 #include <cstring>
+#include <limits>
+#include <unordered_set>
 #include <type_traits>
 
 #include "core/error.hpp"
 #include "io/checksum.hpp"
+#include "io/numbers.hpp"
 
 namespace gran::dem {
 
@@ -105,12 +109,119 @@ template <class IO, class O> void observables(IO& io, O& o)
     io.get_or_put(o.sum_fn); io.get_or_put(o.sum_unbalanced);
 }
 
+/// A reason (naming the field) why a decoded state cannot be run, or "" when it can.
+/// The same checks guard the writer, so no checkpoint that fails them is ever written.
+std::string state_problem(const System& s, const BiaxialState& b)
+{
+    auto field = [](const std::string& name, const std::string& what) {
+        return "checkpoint field '" + name + "' " + what;
+    };
+    auto finite = [](double v) { return std::isfinite(v); };
+    auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+    auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
+    const Params& p = s.p;
+    for (auto [name, v] : {std::pair{"k_n", p.k_n}, {"dt", p.dt}, {"skin", p.skin}, {"max_overlap", p.max_overlap},
+                           {"max_ke", p.max_ke}})
+        if (!positive(v)) return field(name, "must be positive and finite (got " + io::to_text(v) + ")");
+    for (auto [name, v] : {std::pair{"kt_ratio", p.kt_ratio}, {"zeta", p.zeta}, {"mu", p.mu}})
+        if (!non_negative(v)) return field(name, "must be non-negative and finite (got " + io::to_text(v) + ")");
+    if (!finite(s.xlo) || !finite(s.ylo)) return field("xlo/ylo", "is not finite");
+    // The biaxial protocol: L_y under the strain-rate schedule, L_x under the cell mass.
+    if (s.cy.mode != CellAxis::Mode::strain_rate) return field("cy.mode", "is not the biaxial strain-rate mode");
+    if (s.cx.mode != CellAxis::Mode::stress_mass) return field("cx.mode", "is not the biaxial cell-mass mode");
+    for (auto [axis, c] : {std::pair{"cx.", &s.cx}, {"cy.", &s.cy}}) {
+        const std::string a = axis;
+        for (auto [name, v] : {std::pair{"L", c->L}, {"L_ref", c->L_ref}, {"mass", c->mass}})
+            if (!positive(v)) return field(a + name, "must be positive and finite (got " + io::to_text(v) + ")");
+        for (auto [name, v] : {std::pair{"L1", c->L1}, {"L2", c->L2}, {"L3", c->L3}, {"e0", c->e0}, {"de", c->de},
+                               {"target", c->target}, {"gain", c->gain}})
+            if (!finite(v)) return field(a + name, "is not finite");
+    }
+    // A strain per step below 1e-15 never reaches any strain in a run's lifetime (the
+    // method's is 8.5e-9); above 1e-2 one step would crush the cell.
+    if (!(s.cy.de >= 1e-15 && s.cy.de <= 1e-2))
+        return field("cy.de", "(strain per step) must be in [1e-15, 1e-2] (got " + io::to_text(s.cy.de) + ")");
+    if (!(s.cx.target > 0)) return field("cx.target", "(lateral stress) must be positive");
+    for (auto [name, v] : {std::pair{"reference.xlo", s.reference.xlo}, {"reference.xhi", s.reference.xhi},
+                           {"reference.ylo", s.reference.ylo}, {"reference.yhi", s.reference.yhi}})
+        if (!finite(v)) return field(name, "is not finite");
+    if (!(s.reference.lx() > 0 && s.reference.ly() > 0 && finite(s.reference.lx()) && finite(s.reference.ly())))
+        return field("reference", "box is inverted, empty or infinite");
+    // Step counters stay far below 2^53 (exact as doubles; no overflow in step + 1 - step0).
+    constexpr std::int64_t max_step = std::int64_t{1} << 53;
+    if (s.step < 0 || s.step > max_step) return field("step", "is out of range (got " + std::to_string(s.step) + ")");
+    if (s.cy.step0 < 0 || s.cy.step0 > s.step || s.cx.step0 < 0 || s.cx.step0 > s.step)
+        return field("step0", "is out of range (negative or beyond the step counter)");
+    if (s.rebuilds < 0) return field("rebuilds", "is negative");
+    if (!non_negative(s.time)) return field("time", "must be non-negative and finite");
+    if (!positive(s.build_Lx) || !positive(s.build_Ly)) return field("build_Lx/build_Ly", "must be positive and finite");
+    const std::size_t n = s.size();
+    if (n == 0) return field("id", "holds no grains");
+    std::unordered_set<std::int64_t> ids;
+    ids.reserve(2 * n);
+    for (std::size_t i = 0; i < n; ++i)
+        if (!ids.insert(s.id[i]).second) return field("id", "repeats grain " + std::to_string(s.id[i]));
+    const double dmax = 2 * *std::max_element(s.a.begin(), s.a.end());
+    if (!(dmax < s.cx.L && dmax < s.cy.L)) return field("a", "(radius) is not small against the cell");
+    const std::pair<const char*, const std::vector<double>*> arrays[] = {
+        {"a", &s.a},   {"inv_m", &s.inv_m}, {"inv_I", &s.inv_I}, {"sx", &s.sx}, {"sy", &s.sy}, {"vx", &s.vx},
+        {"vy", &s.vy}, {"w", &s.w},         {"ax", &s.ax},       {"ay", &s.ay}, {"aw", &s.aw}, {"jx", &s.jx},
+        {"jy", &s.jy}, {"jw", &s.jw},       {"bsx", &s.bsx},     {"bsy", &s.bsy}};
+    for (const auto& [name, v] : arrays) {
+        const bool must_be_positive = v == &s.a || v == &s.inv_m || v == &s.inv_I;
+        // Reduced positions are wrapped into [0, 1) at each rebuild and drift by at most
+        // half the skin between rebuilds; the build positions are exactly wrapped.
+        const bool reduced = v == &s.sx || v == &s.sy, built = v == &s.bsx || v == &s.bsy;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = (*v)[i];
+            const std::string at = " (entry " + std::to_string(i) + ", grain " + std::to_string(s.id[i]) + ")";
+            if (!finite(x)) return field(name, "is not finite" + at);
+            if (must_be_positive && !(x > 0)) return field(name, "must be positive" + at);
+            if (reduced && !(x >= -1 && x <= 2)) return field(name, "(reduced coordinate) is outside the cell" + at);
+            if (built && !(x >= 0 && x <= 1)) return field(name, "(reduced coordinate) is outside [0, 1]" + at);
+        }
+    }
+    // Image counters leave room for the wrap of the next rebuild.
+    constexpr std::int32_t max_image = std::numeric_limits<std::int32_t>::max() - 2;
+    for (std::size_t i = 0; i < n; ++i)
+        if (s.imx[i] < -max_image || s.imx[i] > max_image || s.imy[i] < -max_image || s.imy[i] > max_image)
+            return field("imx/imy", "(image counter) is out of range (grain " + std::to_string(s.id[i]) + ")");
+    for (std::size_t k = 0; k < s.pft.size(); ++k)
+        if (!finite(s.pft[k])) return field("pft", "(tangential force) is not finite (pair " + std::to_string(k) + ")");
+    const Observables& o = s.obs;
+    for (auto [name, v] : {std::pair{"obs.sxx", o.sxx}, {"obs.syy", o.syy}, {"obs.sxy", o.sxy}, {"obs.sxx_c", o.sxx_c},
+                           {"obs.syy_c", o.syy_c}, {"obs.sxy_c", o.sxy_c}, {"obs.ke", o.ke}, {"obs.elastic", o.elastic},
+                           {"obs.sum_fn", o.sum_fn}, {"obs.sum_unbalanced", o.sum_unbalanced}})
+        if (!finite(v)) return field(name, "is not finite");
+    const auto np = static_cast<std::int64_t>(s.pi.size());
+    if (o.contacts < 0 || o.contacts > np || o.sliding < 0 || o.sliding > o.contacts)
+        return field("obs.contacts/obs.sliding", "is out of range");
+    for (auto [name, v] : {std::pair{"inertial", b.inertial}, {"sigma3", b.sigma3}, {"strain_rate", b.strain_rate}})
+        if (!positive(v)) return field(name, "must be positive and finite (got " + io::to_text(v) + ")");
+    if (b.rows.size() % 11) return field("rows", "(curve rows) is ragged");
+    for (std::size_t k = 0; k < b.rows.size(); ++k)
+        if (!finite(b.rows[k])) return field("rows", "(curve rows) is not finite (row " + std::to_string(k / 11 + 1) + ")");
+    for (std::size_t k = 0; k < b.targets.size(); ++k) {
+        const SnapTarget& t = b.targets[k];
+        const std::string at = " (target " + std::to_string(k + 1) + ")";
+        if (t.text.empty() || t.text.size() > 64 || t.text.find_first_of("/\\ \t\n\0", 0, 6) != std::string::npos)
+            return field("targets.text", "is not a plain number" + at);
+        if (!finite(t.value) || !finite(t.eps1_a)) return field("targets.value", "is not finite" + at);
+        if (t.b_done && !t.a_done) return field("targets.b_done", "is set without a_done" + at);
+        for (std::size_t m = 0; m < k; ++m)
+            if (b.targets[m].text == t.text) return field("targets.text", "repeats " + t.text);
+    }
+    return "";
+}
+
 } // namespace
 
 bool is_checkpoint(std::string_view data) { return data.substr(0, 8) == checkpoint_magic; }
 
 std::string encode_checkpoint(const System& s, const BiaxialState& b)
 {
+    const std::string problem = state_problem(s, b);
+    if (!problem.empty()) throw Failure("refusing to write a checkpoint: " + problem);
     Writer w;
     PutAdapter io{w};
     w.s.append(checkpoint_magic);
@@ -211,17 +322,14 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
         r.get(t.eps1_a);
     }
     if (r.pos != r.d.size()) r.fail("trailing bytes in checkpoint");
-    // Sanity: indices in range, pairs sorted by first index, finite state.
+    // Neighbour pairs: indices in range, i < j, sorted by the first index.
     for (std::uint64_t k = 0; k < np; ++k) {
         if (s.pi[k] < 0 || s.pj[k] < 0 || static_cast<std::uint64_t>(s.pi[k]) >= n ||
             static_cast<std::uint64_t>(s.pj[k]) >= n || s.pi[k] >= s.pj[k] || (k && s.pi[k] < s.pi[k - 1]))
             r.fail("checkpoint neighbour list is inconsistent");
     }
-    for (std::uint64_t i = 0; i < n; ++i)
-        if (!(s.a[i] > 0) || !std::isfinite(s.sx[i] + s.sy[i] + s.vx[i] + s.vy[i] + s.w[i]))
-            r.fail("checkpoint grain state is not finite");
-    if (!(s.cx.L > 0 && s.cy.L > 0 && s.p.dt > 0)) r.fail("checkpoint cell or time step is not positive");
-    if (b.rows.size() % 11) r.fail("checkpoint curve rows are ragged");
+    const std::string problem = state_problem(s, b);
+    if (!problem.empty()) r.fail(problem);
     s.index_pairs();
 }
 
