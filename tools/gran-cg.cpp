@@ -25,7 +25,7 @@ int main(int argc, char** argv)
     tool.option("shuffle", shuffle_seed, "SEED", "null test: shuffle the gradients among the triangles first");
     tool.option("levels", levels, "N", "levels 0 .. N-1 (default: down to about one triangle per cell, 4^k <= triangles)");
     tool.option("map-level", map_level, "K", "level of the per-cell map written with --map");
-    tool.option("map", map_file, "FILE", "write the per-cell map of --map-level to FILE (- for standard output)");
+    tool.output_file_option("map", map_file, "FILE", "write the per-cell map of --map-level to FILE (- for standard output)");
     tool.positional("triangles", input);
     tool.epilog(
         "Output columns: level W L ncells div shear. The first row (level -1, W 0) is the mesh\n"

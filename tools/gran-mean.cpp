@@ -19,7 +19,7 @@ int main(int argc, char** argv)
     std::string output, per_sample;
     tool.output_option(output);
     tool.option("tag", tag_texts, "NAME=VALUE", "add a constant column NAME (for example eps1=0.01)");
-    tool.option("per-sample", per_sample, "FILE",
+    tool.output_file_option("per-sample", per_sample, "FILE",
                 "also write the samples as one long table 'sample level W L X... TAG...' (sample = "
                 "1, 2, ... in argument order), for gran-collapse --samples");
     tool.positionals("table", inputs, 2);

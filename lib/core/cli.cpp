@@ -9,10 +9,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <new>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 
 #ifndef GRAN_VERSION
 #define GRAN_VERSION "0.1.0"
@@ -48,6 +50,32 @@ template <class T> T parse_value(const std::string& option, const std::string& t
 
 std::string long_name(const std::string& names) { return names.substr(0, names.find(',')); }
 
+/// The output options before any work: two of them naming one file would overwrite
+/// each other (a usage error); a missing or unwritable folder is an error now, not
+/// after a long run.
+void check_outputs(const std::vector<std::pair<std::string, std::string*>>& outputs)
+{
+    auto same_file = [](const std::string& a, const std::string& b) {
+        if (a == b) return true;
+        namespace fs = std::filesystem;
+        std::error_code e1, e2, e3, e4;
+        // weakly_canonical leaves a relative path to a missing file relative: absolute first.
+        const auto ca = fs::weakly_canonical(fs::absolute(a, e1), e2), cb = fs::weakly_canonical(fs::absolute(b, e3), e4);
+        return !e1 && !e2 && !e3 && !e4 && ca == cb;
+    };
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+        const std::string& path = *outputs[k].second;
+        if (path.empty() || path == "-") continue;
+        for (std::size_t m = 0; m < k; ++m) {
+            const std::string& other = *outputs[m].second;
+            if (!other.empty() && other != "-" && same_file(path, other))
+                throw UsageError("--" + outputs[m].first + " and --" + outputs[k].first + " name the same file '" +
+                                 path + "'");
+        }
+    }
+    for (const auto& [name, path] : outputs) check_writable(*path);
+}
+
 } // namespace
 
 struct Tool::Impl {
@@ -67,6 +95,7 @@ struct Tool::Impl {
     std::vector<Positional> positionals;
     std::vector<std::string> examples;
     std::string epilog;
+    std::vector<std::pair<std::string, std::string*>> outputs; ///< long option name, target
 };
 
 Tool::Tool(std::string name, std::string args, std::string description)
@@ -139,9 +168,16 @@ void Tool::flag(const std::string& names, bool& target, const std::string& help)
     m_impl->entries.push_back({names, "", help, "", nullptr, &target});
 }
 
+void Tool::output_file_option(const std::string& names, std::string& target, const std::string& value_name,
+                              const std::string& help)
+{
+    option(names, target, value_name, help);
+    m_impl->outputs.emplace_back(long_name(names), &target);
+}
+
 void Tool::output_option(std::string& target)
 {
-    option("output,o", target, "FILE", "write to FILE atomically (default: standard output)");
+    output_file_option("output,o", target, "FILE", "write to FILE atomically (default: standard output)");
 }
 
 void Tool::seed_option(std::uint64_t& target)
@@ -301,6 +337,7 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body)
         if (k < args.size()) throw UsageError("unexpected argument '" + args[k] + "'");
         if (reads_stdin && isatty(STDIN_FILENO))
             throw UsageError("no input file given and standard input is a terminal");
+        check_outputs(m_impl->outputs);
 
         body();
         progress_done();

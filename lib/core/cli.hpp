@@ -45,6 +45,12 @@ public:
     /// A switch without a value.
     void flag(const std::string& names, bool& target, const std::string& help);
 
+    /// An option naming an output file ("" or "-": standard output). Before the tool's
+    /// body runs, its folder must exist and be writable, and no two output options may
+    /// name the same file.
+    void output_file_option(const std::string& names, std::string& target, const std::string& value_name,
+                            const std::string& help);
+
     /// Shared spellings, declared once here so every tool agrees.
     void output_option(std::string& target);   // -o, --output FILE
     void seed_option(std::uint64_t& target);   // --seed S

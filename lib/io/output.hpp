@@ -4,6 +4,7 @@
 #include <fstream>
 #include <ostream>
 #include <string>
+#include <functional>
 
 namespace gran::io {
 
@@ -23,8 +24,14 @@ public:
 private:
     std::string m_path, m_temp;
     std::ofstream m_file;
+    int m_lock = -1; ///< descriptor holding the lock that marks the temporary as in use
     bool m_stdout = false, m_direct = false, m_committed = false;
 };
+
+/// Remove the temporaries ".NAME.tmp.XXXXXX" in folder dir (with a trailing '/', or "")
+/// left by a killed writer, for every NAME that keep_name accepts. A temporary whose
+/// writer is alive holds a lock and is left alone.
+void remove_stale_temporaries(const std::string& dir, const std::function<bool(const std::string&)>& is_target);
 
 /// Write a whole file atomically from a callback that fills the stream.
 template <class F> void write_atomically(const std::string& path, F&& fill, bool binary = false)
