@@ -9,6 +9,7 @@
 #include "dem/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/input.hpp"
+#include "core/paths.hpp"
 
 int main(int argc, char** argv)
 {
@@ -24,12 +25,12 @@ int main(int argc, char** argv)
     double until = -1, curve_every = 1e-4, window = 5e-6, ckpt_every = 0;
     int threads = 1;
     tool.option("until", until, "EPS1", "stop at the first step with eps1 >= EPS1 (required)", false);
-    tool.option("curve", curve, "FILE", "write the curve table to FILE (required; - for standard output)");
+    tool.output_file_option("curve", curve, "FILE", "write the curve table to FILE (required; - for standard output)");
     tool.option("curve-every", curve_every, "DEPS", "a curve row each time eps1 crosses a multiple of DEPS");
     tool.option("snap-at", snap_at, "LIST", "comma list of eps1 targets: a snapshot pair DIR/<e>_a.gran, <e>_b.gran");
     tool.option("window", window, "W", "the b snapshot at the first step with eps1 >= eps1(a) + W");
     tool.option("snap-dir", snap_dir, "DIR", "folder of the snapshots and their index.txt");
-    tool.option("checkpoint", checkpoint, "FILE", "rolling full-state checkpoint (atomic; also at the end and on SIGINT/SIGTERM)");
+    tool.output_file_option("checkpoint", checkpoint, "FILE", "rolling full-state checkpoint (atomic; also at the end and on SIGINT/SIGTERM)");
     tool.option("checkpoint-every", ckpt_every, "EPS", "a checkpoint each time eps1 crosses a multiple of EPS", false);
     tool.option("keep-checkpoints", keep, "DIR", "also keep every checkpoint in DIR, listed in DIR/index.txt");
     tool.option("resume", resume, "CKPT", "continue the run saved in CKPT (physics options come from it)");
@@ -50,6 +51,9 @@ int main(int argc, char** argv)
     tool.example("gran-biaxial --resume run.ckpt --until 0.02 --curve curve.txt");
     return tool.run(argc, argv, [&] {
         gran::cli::require(until >= 0, "--until EPS1 is required");
+        // eps1 = 1 - L_y/L_y0 is a fraction (0.01 is 1 %); half the cell height is beyond any biaxial test.
+        gran::cli::require(until <= 0.5, "--until " + gran::cli::format_number(until) +
+                                             " is not a sane axial strain (at most 0.5; 0.01 is 1 %)");
         gran::cli::require(!curve.empty(), "--curve FILE is required");
         gran::cli::require_positive("curve-every", curve_every);
         gran::cli::require_positive("window", window);
@@ -78,11 +82,18 @@ int main(int argc, char** argv)
                 start = end + 1;
             }
         }
+        for (std::size_t k = 0; k < out.snap_values.size(); ++k)
+            for (std::size_t m = 0; m < k; ++m)
+                gran::cli::require(out.snap_values[m] != out.snap_values[k],
+                                   "--snap-at lists " + out.snap_text[k] + " twice");
         out.window = window;
         out.snap_dir = snap_dir;
         out.checkpoint_path = checkpoint;
         out.checkpoint_every = ckpt_every;
         out.keep_dir = keep;
+        // Output folders before any work (the files were checked by the cli layer).
+        for (const auto& dir : {keep, out.snap_text.empty() ? std::string() : snap_dir})
+            if (!dir.empty()) gran::check_folder_creatable(dir);
         gran::dem::set_threads(threads);
         gran::dem::BiaxialRun run;
         if (resume.empty() && input != "-" && gran::dem::is_checkpoint(gran::io::read_all(input))) resume = input;

@@ -1,4 +1,6 @@
 // gran-collapse: exponents rho, nu (and ec) of the data collapse of curves at several eps1.
+#include <optional>
+
 #include "core/cli.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
@@ -17,7 +19,7 @@ int main(int argc, char** argv)
         "Errors: with --bootstrap N --samples FILE, the standard deviation of N refits of\n"
         "resampled samples; otherwise 4 max(1, S) H^-1, H the Hessian of N S at the minimum\n"
         "(or the profile of N S where it is not positive definite).");
-    std::string input = "-", y, exclude, normalize = "mesh", collapsed, samples, local_fit = "line";
+    std::string input = "-", output, y, exclude, normalize = "mesh", collapsed, samples, local_fit = "line";
     std::optional<double> ec;
     bool fit_ec = false;
     double ec_min = 0, ec_max = 0, max_eps = 1e300;
@@ -43,7 +45,8 @@ int main(int argc, char** argv)
     tool.option("nu-min", settings.nu_min, "V", "search box of nu");
     tool.option("nu-max", settings.nu_max, "V", "search box of nu");
     tool.option("grid", grid, "N", "grid points per exponent (ec: N/2 or more)");
-    tool.option("collapsed", collapsed, "FILE", "write the collapsed points 'eps1 delta x y yerr used'");
+    tool.output_option(output);
+    tool.output_file_option("collapsed", collapsed, "FILE", "write the collapsed points 'eps1 delta x y yerr used'");
     tool.option("bootstrap", bootstrap, "N", "bootstrap replicates over samples (needs --samples)");
     tool.option("samples", samples, "FILE", "per-sample long table (gran-mean --per-sample, joined with cat)");
     tool.seed_option(seed);
@@ -100,13 +103,15 @@ int main(int argc, char** argv)
         }
         // A minimum on the edge of the search box is no minimum: say so in the output.
         if (!fit.at_bound.empty()) meta.emplace_back("at-bound", fit.at_bound);
-        if (!collapsed.empty()) {
-            gran::io::Output c(collapsed);
-            sc::write_collapsed(c.stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));
-            c.commit();
-        }
-        gran::io::Output out("");
+        // Both outputs are complete before either is renamed into place.
+        gran::io::Output out(output);
         sc::write_collapse_report(out.stream(), fit, fit_ec, meta);
+        std::optional<gran::io::Output> c;
+        if (!collapsed.empty()) {
+            c.emplace(collapsed);
+            sc::write_collapsed(c->stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));
+            c->commit();
+        }
         out.commit();
     });
 }

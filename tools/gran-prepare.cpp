@@ -39,6 +39,8 @@ int main(int argc, char** argv)
     tool.example("gran-prepare -n 10000 --seed 7 -o sample.gran");
     return tool.run(argc, argv, [&] {
         gran::cli::require(n > 0, "-n must be positive");
+        // One grain alone has nothing to press against: it would run to --max-steps.
+        gran::cli::require(n >= 2, "-n must be at least 2: one grain alone cannot be compressed to a packing");
         for (auto [name, v] : {std::pair{"kn-level", kn_level}, {"kt-ratio", o.params.kt_ratio},
                                {"dt-factor", o.dt_factor}, {"gas-fraction", o.phi0}, {"rate", o.rate_inertial},
                                {"tol-stress", o.tol_stress}, {"tol-ke", o.tol_ke}, {"tol-force", o.tol_force},

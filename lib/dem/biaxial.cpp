@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,18 @@ double strain_rate_from_inertial(double inertial, double sigma3, double mean_dia
 
 namespace {
 
+/// Limits of a sane run (issue 16): a curve longer than this is a mistyped interval,
+/// a run longer than this many steps would not end in a lifetime at any engine speed.
+constexpr double max_curve_rows = 1e8, max_checkpoints = 1e6, max_steps = 1e10;
+
+/// A count for a message, to three digits ("1e+27").
+std::string rough(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
 double mean_diameter(const System& s)
 {
     double d = 0;
@@ -48,9 +61,12 @@ double total_mass(const System& s)
 }
 
 /// First multiple k * step of 'every' strictly above eps (consistent with the >= test below).
+/// run() bounds eps / every up front, so k stays far inside the 64-bit range.
 std::int64_t next_multiple(double eps, double every)
 {
-    auto k = static_cast<std::int64_t>(std::floor(eps / every));
+    const double q = std::floor(eps / every);
+    if (!(std::abs(q) < 4e18)) throw Failure("interval " + io::to_text(every) + " is too small for eps1 " + io::to_text(eps));
+    auto k = static_cast<std::int64_t>(q);
     while (static_cast<double>(k) * every <= eps) ++k;
     while (k > 0 && static_cast<double>(k - 1) * every > eps) --k;
     return k;
@@ -128,6 +144,9 @@ void BiaxialRun::start(const io::Configuration& c, const BiaxialPhysics& ph)
     st.inertial = ph.inertial.value_or(5e-5);
     st.sigma3 = ph.sigma3.value_or(1.0);
     if (c.size() == 0) throw InputError("", 0, "the configuration holds no grains");
+    // The step counter starts at the configuration's timestep and must stay exact as a double.
+    if (c.timestep < 0 || c.timestep > (std::int64_t{1} << 52))
+        throw InputError("", 0, "timestep " + std::to_string(c.timestep) + " is out of range for a run (0 to 2^52)");
     double rmin = INFINITY, dsum = 0;
     for (double r : c.radius) {
         rmin = std::min(rmin, r);
@@ -225,6 +244,30 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
                      const volatile std::sig_atomic_t* stop)
 {
     if (!(out.curve_every > 0)) throw UsageError("--curve-every must be positive");
+    // The run against its outputs, before any work: a hostile interval or strain per step
+    // must be an error now, not a run that never ends.
+    {
+        const double e = eps1(), todo = out.until - e, span = std::max(std::abs(todo), std::abs(e));
+        auto count_check = [&](const char* option, double every, double limit, const char* what) {
+            if (every > 0 && span / every > limit)
+                throw UsageError(std::string("--") + option + " " + io::to_text(every) + " would write about " +
+                                 rough(span / every) + " " + what + " (more than " + rough(limit) + ")");
+        };
+        count_check("curve-every", out.curve_every, max_curve_rows, "curve rows");
+        count_check("checkpoint-every", out.checkpoint_every, max_checkpoints, "checkpoints");
+        if (todo > 0 && todo / sys.cy.de > max_steps)
+            throw Failure("reaching eps1 " + io::to_text(out.until) + " from " + io::to_text(e) + " takes about " +
+                          rough(todo / sys.cy.de) + " steps at a strain per step of " + io::to_text(sys.cy.de) +
+                          " (more than " + rough(max_steps) + ")");
+    }
+    if (m_resumed && out.snap_text.empty()) {
+        std::string pending;
+        for (const auto& t : st.targets)
+            if (!t.b_done) pending += (pending.empty() ? "" : ",") + t.text;
+        if (!pending.empty())
+            throw UsageError("the checkpoint has snapshot targets not written yet (" + pending +
+                             "): give --snap-at " + pending + " (and --snap-dir) again to write them");
+    }
     if (!m_resumed && st.rows.empty()) {
         auto r = row();
         st.rows.insert(st.rows.end(), r.begin(), r.end());
@@ -265,11 +308,24 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
             for (auto& r : read_index(snap_index))
                 if (r.step <= sys.step) snap_rows.push_back(r);
     }
-    if (!out.keep_dir.empty()) make_dir(out.keep_dir);
+    if (!out.keep_dir.empty()) {
+        make_dir(out.keep_dir);
+        // Kept checkpoints are named by step, so a killed run's temporaries are not
+        // replaced by a later write of the same name: clear them here.
+        io::remove_stale_temporaries(join(out.keep_dir, ""), [](const std::string& name) {
+            return name == "index.txt" || (name.rfind("ckpt-", 0) == 0 && name.size() > 10 &&
+                                           name.compare(name.size() - 5, 5, ".ckpt") == 0);
+        });
+    }
+    // A run that fails removes the rolling checkpoint it created (one that was already
+    // there, say the one resumed from, stays: it is a valid earlier state).
+    const bool checkpoint_existed = !out.checkpoint_path.empty() && std::filesystem::exists(out.checkpoint_path);
+    bool checkpoint_written = false;
 
     auto checkpoint_now = [&] {
         if (out.checkpoint_path.empty()) return;
         write_checkpoint(out.checkpoint_path);
+        checkpoint_written = true;
         if (!out.keep_dir.empty()) {
             char name[64];
             std::snprintf(name, sizeof name, "ckpt-%012lld.ckpt", static_cast<long long>(sys.step));
@@ -294,48 +350,55 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
     auto t0 = std::chrono::steady_clock::now();
     auto last = t0;
     const std::int64_t step_begin = sys.step;
-    while (eps1() < out.until) {
-        sys.advance();
-        const double e = eps1();
-        if (e >= static_cast<double>(next_curve) * out.curve_every) {
-            auto r = row();
-            st.rows.insert(st.rows.end(), r.begin(), r.end());
-            next_curve = next_multiple(e, out.curve_every);
-        }
-        for (std::size_t k = 0; k < st.targets.size(); ++k) {
-            SnapTarget& t = st.targets[k];
-            if (!t.a_done && e >= t.value) {
-                t.a_done = true;
-                t.eps1_a = e;
-                if (active[k]) snapshot(t, "a");
-            } else if (t.a_done && !t.b_done && e >= t.eps1_a + out.window) {
-                t.b_done = true;
-                if (active[k]) snapshot(t, "b");
+    try {
+        while (eps1() < out.until) {
+            sys.advance();
+            const double e = eps1();
+            if (e >= static_cast<double>(next_curve) * out.curve_every) {
+                auto r = row();
+                st.rows.insert(st.rows.end(), r.begin(), r.end());
+                next_curve = next_multiple(e, out.curve_every);
+            }
+            for (std::size_t k = 0; k < st.targets.size(); ++k) {
+                SnapTarget& t = st.targets[k];
+                if (!t.a_done && e >= t.value) {
+                    t.a_done = true;
+                    t.eps1_a = e;
+                    if (active[k]) snapshot(t, "a");
+                } else if (t.a_done && !t.b_done && e >= t.eps1_a + out.window) {
+                    t.b_done = true;
+                    if (active[k]) snapshot(t, "b");
+                }
+            }
+            if (out.checkpoint_every > 0 && e >= static_cast<double>(next_ckpt) * out.checkpoint_every) {
+                checkpoint_now();
+                next_ckpt = next_multiple(e, out.checkpoint_every);
+            }
+            if (stop && *stop) {
+                const int sig = *stop;
+                checkpoint_now();
+                throw Interrupted(sig, "interrupted at step " + std::to_string(sys.step) + " (eps1 " + io::to_text(e) + ")" +
+                                           (out.checkpoint_path.empty() ? "" : "; checkpoint written to " + out.checkpoint_path));
+            }
+            if (progress && (sys.step & 255) == 0) {
+                auto now = std::chrono::steady_clock::now();
+                if (now - last > std::chrono::milliseconds(500)) {
+                    last = now;
+                    const double secs = std::chrono::duration<double>(now - t0).count();
+                    std::ostringstream line;
+                    line.precision(4);
+                    line << "step " << sys.step << "  eps1 " << e << "  tau " << (sys.obs.syy - st.sigma3) / st.sigma3
+                         << "  epsv " << e + eps2() << "  " << static_cast<double>(sys.step - step_begin) / secs
+                         << " steps/s";
+                    progress(line.str());
+                }
             }
         }
-        if (out.checkpoint_every > 0 && e >= static_cast<double>(next_ckpt) * out.checkpoint_every) {
-            checkpoint_now();
-            next_ckpt = next_multiple(e, out.checkpoint_every);
-        }
-        if (stop && *stop) {
-            const int sig = *stop;
-            checkpoint_now();
-            throw Interrupted(sig, "interrupted at step " + std::to_string(sys.step) + " (eps1 " + io::to_text(e) + ")" +
-                                       (out.checkpoint_path.empty() ? "" : "; checkpoint written to " + out.checkpoint_path));
-        }
-        if (progress && (sys.step & 255) == 0) {
-            auto now = std::chrono::steady_clock::now();
-            if (now - last > std::chrono::milliseconds(500)) {
-                last = now;
-                const double secs = std::chrono::duration<double>(now - t0).count();
-                std::ostringstream line;
-                line.precision(4);
-                line << "step " << sys.step << "  eps1 " << e << "  tau " << (sys.obs.syy - st.sigma3) / st.sigma3
-                     << "  epsv " << e + eps2() << "  " << static_cast<double>(sys.step - step_begin) / secs
-                     << " steps/s";
-                progress(line.str());
-            }
-        }
+    } catch (const Interrupted&) {
+        throw;
+    } catch (...) {
+        if (checkpoint_written && !checkpoint_existed) std::remove(out.checkpoint_path.c_str());
+        throw;
     }
     m_curve = st.rows;
     if (m_curve.empty() || m_curve[m_curve.size() - 11] != static_cast<double>(sys.step)) {
