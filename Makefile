@@ -60,7 +60,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(B)/%.o)
 UNIT := $(B)/unit_tests
 ARCHIVE := $(B)/libgran.a
 
-.PHONY: all tools deps check-deps test unit golden golden-update bad meta test-slow clean
+.PHONY: all tools deps check-deps test unit golden golden-update bad meta interop test-slow clean
 all: tools
 tools: $(TOOLS)
 
@@ -108,7 +108,7 @@ export ASAN_OPTIONS := exitcode=99:detect_leaks=0
 export UBSAN_OPTIONS := exitcode=98:print_stacktrace=1:halt_on_error=1
 
 TEST_THREADS ?= 2
-test: unit golden bad meta pipe-test
+test: unit golden bad meta interop pipe-test
 unit: $(UNIT)
 	OMP_NUM_THREADS=$(TEST_THREADS) $(UNIT) --order decl
 test-slow: $(UNIT)
@@ -119,6 +119,10 @@ bad: tools
 	bash tests/run_cases.sh $(BIN) tests/bad
 meta: tools
 	bash tests/meta_check.sh $(BIN)
+# Other programs reading what the tools write (ASE; the test packages of scripts/deps.sh).
+interop: tools
+	@bash scripts/deps.sh --test
+	bash tests/interop_ase.sh $(BIN)
 # Regenerate the expected outputs of every golden case, then show what changed.
 golden-update: tools
 	bash tests/run_cases.sh --update $(BIN) tests/golden

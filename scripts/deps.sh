@@ -20,7 +20,30 @@ missing() {
     command -v g++ >/dev/null || m+=(g++)
     echo "${m[@]:-}"
 }
+# Test-only packages (`make test` runs --test): interop checks that skip, with a note,
+# where these are missing and cannot be installed.
+TEST_PACKAGES=(python3-ase)
+test_missing() {
+    local m=()
+    local py=python3
+    [ -x /usr/bin/python3 ] && py=/usr/bin/python3   # Debian's interpreter, which sees python3-ase
+    "$py" -c 'import ase.io' 2>/dev/null || m+=(python3-ase)   # tests/interop_ase.sh
+    echo "${m[@]:-}"
+}
 mode=${1:---check-or-install}
+if [ "$mode" = --test ]; then
+    need=$(test_missing)
+    [ -z "$need" ] && exit 0
+    if [ "$(id -u)" = 0 ]; then
+        echo "deps: installing the test packages ${TEST_PACKAGES[*]}" >&2
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${TEST_PACKAGES[@]}" >&2 ||
+            { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${TEST_PACKAGES[@]}" >&2; } ||
+            echo "deps: could not install ${TEST_PACKAGES[*]}; the interop tests will be skipped" >&2
+    else
+        echo "deps: optional test packages missing: $need (apt-get install ${TEST_PACKAGES[*]}); their tests are skipped" >&2
+    fi
+    exit 0
+fi
 if [ "$mode" = --fuzz ]; then
     # Only for `make fuzz`: clang's libFuzzer and sanitizer runtimes.
     command -v clang++ >/dev/null && compgen -G "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null \
