@@ -6,13 +6,14 @@
 
 int main(int argc, char** argv)
 {
-    gran::cli::Tool tool("gran-mean", "[OPTION]... TABLE TABLE...",
+    gran::cli::Tool tool("gran-mean", "[OPTION]... TABLE...",
         "Average scale tables (gran-cg outputs, one per sample) level by level. Every\n"
         "column but level, W, L and ncells is a value column X; the output has, per level,\n"
         "the mean of W and L, the mean of each X and its standard error X_err (sample\n"
         "standard deviation with n - 1, divided by sqrt(n)), and the number of samples n.\n"
         "The tables must have the same columns and the same levels (otherwise exit 1,\n"
-        "naming the first table that differs). --tag adds constant columns, so that\n"
+        "naming the first table that differs). A single table is reshaped with errors 0\n"
+        "(it plots, but cannot weight a collapse fit). --tag adds constant columns, so that\n"
         "means at several strains can be joined with cat into the long table that\n"
         "gran-collapse and gran-crossover read.");
     std::vector<std::string> inputs, tag_texts;
@@ -22,7 +23,7 @@ int main(int argc, char** argv)
     tool.option("per-sample", per_sample, "FILE",
                 "also write the samples as one long table 'sample level W L X... TAG...' (sample = "
                 "1, 2, ... in argument order), for gran-collapse --samples");
-    tool.positionals("table", inputs, 2);
+    tool.positionals("table", inputs, 1);
     tool.epilog("Reads:  level [W] L [ncells] X...\n"
                 "Writes: level [W] L X X_err ... n TAG...");
     tool.example("gran-mean --tag eps1=0.01 -o mean-0.01.txt sample*/cg-0.01.txt");

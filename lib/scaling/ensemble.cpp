@@ -61,7 +61,7 @@ std::vector<std::string> value_names_of(const io::Table& t)
 
 EnsembleMean ensemble_mean(const std::vector<io::Table>& tables)
 {
-    if (tables.size() < 2) throw Failure("a standard error needs at least two samples");
+    if (tables.empty()) throw Failure("no table given");
     const io::Table& first = tables.front();
     EnsembleMean m;
     m.n = tables.size();
@@ -126,7 +126,8 @@ EnsembleMean ensemble_mean(const std::vector<io::Table>& tables)
             double ss = 0;
             for (std::size_t s = 0; s < tables.size(); ++s) ss += (x(s) - mu) * (x(s) - mu);
             m.mean[v].push_back(mu);
-            m.err[v].push_back(std::sqrt(ss / (n - 1) / n));
+            // One sample has no ensemble error: 0, which the collapse fits refuse as a weight.
+            m.err[v].push_back(m.n > 1 ? std::sqrt(ss / (n - 1) / n) : 0.0);
         }
         ++k;
     }

@@ -32,7 +32,7 @@ struct EnsembleMean {
 /// Columns that are not value columns in a scale table.
 bool is_structure_column(const std::string& name);
 
-/// Mean and standard error over tables (at least two). Every table must have the same
+/// Mean and standard error over tables (one or more; with one table the errors are 0). Every table must have the same
 /// value columns and the same set of levels; throws InputError naming the first table
 /// that disagrees (and the level or column), or a repeated level.
 EnsembleMean ensemble_mean(const std::vector<io::Table>& tables);

@@ -48,6 +48,17 @@ TEST_CASE("the ensemble mean and standard error match a hand computation", "[sca
     CHECK(back.at(1, back.column("n")) == 3);
 }
 
+TEST_CASE("a single table is its own mean, with errors 0", "[scaling][ensemble]")
+{
+    EnsembleMean m = ensemble_mean({table("# level W L ncells shear div\n1 0 1 50 4 -2\n0 10 10 1 1.5 3\n")});
+    CHECK(m.n == 1);
+    REQUIRE(m.level == std::vector<double>{0, 1});
+    CHECK(m.mean[0] == std::vector<double>{1.5, 4});
+    CHECK(m.mean[1] == std::vector<double>{3, -2});
+    CHECK(m.err[0] == std::vector<double>{0, 0});
+    CHECK(m.L == std::vector<double>{10, 1});
+}
+
 TEST_CASE("the standard error shrinks as one over sqrt(n) for independent samples", "[scaling][ensemble]")
 {
     // Samples drawn uniformly in [0, 1): standard deviation 1/sqrt(12); the mean's error is
@@ -77,7 +88,7 @@ TEST_CASE("tables that disagree on their levels or columns are named", "[scaling
     } catch (const InputError& e) {
         CHECK(e.file == "c");
     }
-    CHECK_THROWS_AS(ensemble_mean({table(a, "a")}), Failure);
+    CHECK_THROWS_AS(ensemble_mean({}), Failure);
     CHECK_THROWS_AS(ensemble_mean({table(a, "a"), table("# level W L div shear\n0 1 1 1 1\n0 0 0.5 2 2\n", "b")}),
                     InputError);
     CHECK_THROWS_AS(parse_tag("eps1"), UsageError);
