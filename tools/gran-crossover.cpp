@@ -1,4 +1,7 @@
 // gran-crossover: crossover length L* of each curve of a long table (broken power law).
+#include <algorithm>
+#include <optional>
+
 #include "core/cli.hpp"
 #include "core/error.hpp"
 #include "io/output.hpp"
@@ -14,18 +17,29 @@ int main(int argc, char** argv)
         "a small-scale power law y ~ L^-rho meeting a plateau at L*, weighted by the\n"
         "standard errors. L*_err is half the width of the interval where chi2 rises by\n"
         "max(1, chi2/ndf) above its minimum. A curve whose best L* is at the end of its\n"
-        "scales (no crossover inside the data) is an error: leave it out with --max-eps or\n"
-        "--exclude-eps.");
-    std::string input = "-", output, y, exclude;
+        "scales (no crossover inside the data) is an error (leave it out with --max-eps or\n"
+        "--exclude-eps), or with --allow-none a row with found = 0. The saturation of L*\n"
+        "along eps1: the first curve whose L* is within the combined error of the largest\n"
+        "(or, past it, has none) and every later one are saturated (column saturated; at\n"
+        "least --min-fit curves are kept unsaturated); --saturation FILE writes the\n"
+        "saturation length Lsat (error-weighted mean L* of the saturated curves) and max_eps\n"
+        "(midway between the last growing curve and the first saturated one).");
+    std::string input = "-", output, y, exclude, saturation;
     double max_eps = 1e300;
+    bool allow_none = false;
+    long min_fit = 3;
     tool.output_option(output);
     tool.option("y", y, "COLUMN", "the value column (default: the only column X with an X_err)");
     tool.option("exclude-eps", exclude, "LIST", "leave out the curves at these eps1 (comma-separated)");
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E", false);
+    tool.flag("allow-none", allow_none, "a curve without a crossover gets found = 0 instead of stopping");
+    tool.option("saturation", saturation, "FILE", "write '# param value err' rows Lsat max_eps saturated_from nsaturated");
+    tool.option("min-fit", min_fit, "N", "curves always kept unsaturated");
     tool.positional("table", input);
     tool.epilog("Reads:  eps1 L COLUMN COLUMN_err (other columns ignored)\n"
-                "Writes: eps1 Lstar Lstar_err rho rho_err, one row per eps1");
-    tool.example("gran-crossover --y shear long.txt");
+                "Writes: eps1 Lstar Lstar_err rho rho_err found saturated, one row per eps1\n"
+                "        (found = 0: no crossover, Lstar and the rest 0)");
+    tool.example("gran-crossover --y shear --allow-none --saturation sat.txt long.txt");
     return tool.run(argc, argv, [&] {
         const auto table = gran::io::read_table(input);
         if (y.empty()) y = gran::scaling::default_value_column(table);
@@ -35,12 +49,37 @@ int main(int argc, char** argv)
         gran::scaling::exclude_curves(curves, excluded, max_eps);
         if (curves.curves.empty()) throw gran::Failure("no curve left to fit");
         gran::scaling::require_positive_values(curves);
-        std::vector<gran::scaling::Crossover> fits;
-        for (const auto& c : curves.curves) fits.push_back(gran::scaling::fit_crossover(c));
+        gran::cli::require(min_fit >= 0, "--min-fit must not be negative");
+        std::vector<gran::scaling::CrossoverRow> rows;
+        for (const auto& c : curves.curves) {
+            gran::scaling::CrossoverRow r;
+            r.eps1 = c.eps1;
+            if (allow_none) {
+                auto f = gran::scaling::try_fit_crossover(c);
+                if ((r.found = f.has_value())) r.fit = *f;
+            } else {
+                r.fit = gran::scaling::fit_crossover(c);
+                r.found = true;
+            }
+            rows.push_back(r);
+        }
+        const bool any = std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.found; });
+        if (!any && !saturation.empty()) throw gran::Failure("no curve has a crossover: no saturation length");
+        std::optional<gran::scaling::Saturation> sat;
+        if (any) sat = gran::scaling::find_saturation(rows, static_cast<std::size_t>(min_fit));
+        if (!saturation.empty()) {
+            gran::io::Output s(saturation);
+            gran::scaling::write_saturation(s.stream(), *sat);
+            s.commit();
+        }
         gran::io::Output out(output);
         {
-            gran::io::TableWriter w(out.stream(), {"eps1", "Lstar", "Lstar_err", "rho", "rho_err"});
-            for (const auto& f : fits) w.row({f.eps1, f.Lstar, f.Lstar_err, f.rho, f.rho_err});
+            gran::io::TableWriter w(out.stream(), {"eps1", "Lstar", "Lstar_err", "rho", "rho_err", "found", "saturated"});
+            for (const auto& r : rows) {
+                const auto& f = r.fit;
+                if (r.found) w.row({r.eps1, f.Lstar, f.Lstar_err, f.rho, f.rho_err, 1.0, r.saturated ? 1.0 : 0.0});
+                else w.row({r.eps1, 0.0, 0.0, 0.0, 0.0, 0.0, r.saturated ? 1.0 : 0.0});
+            }
             w.finish();
         }
         out.commit();

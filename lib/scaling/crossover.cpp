@@ -49,6 +49,15 @@ LinearFit fit_at(const std::vector<double>& u, const std::vector<double>& v, con
 
 Crossover fit_crossover(const Curve& curve)
 {
+    auto fit = try_fit_crossover(curve);
+    if (!fit)
+        throw Failure("eps1 " + cli::format_number(curve.eps1) +
+                      ": no crossover inside the data (the best break is at an end of the scales allowed)");
+    return *fit;
+}
+
+std::optional<Crossover> try_fit_crossover(const Curve& curve)
+{
     const std::string name = "eps1 " + cli::format_number(curve.eps1);
     const std::size_t n = curve.points.size();
     if (n < 4) throw Failure(name + ": a crossover fit needs at least 4 scales (got " + std::to_string(n) + ")");
@@ -72,9 +81,7 @@ Crossover fit_crossover(const Curve& curve)
         if (c < best_chi2) best_chi2 = c, best = i;
     }
     if (!std::isfinite(best_chi2)) throw Failure(name + ": the broken power law cannot be fitted");
-    if (best == 0 || best == M)
-        throw Failure(name + ": no crossover inside the data (the best break is at the " +
-                      (best == 0 ? "smallest" : "largest") + " scale allowed)");
+    if (best == 0 || best == M) return std::nullopt; // no crossover inside the data
     double lo = b_lo + (best - 1) * step, hi = b_lo + (best + 1) * step;
     const double g = (std::sqrt(5.0) - 1) / 2;
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
@@ -123,6 +130,83 @@ Crossover fit_crossover(const Curve& curve)
     out.rho_err = std::sqrt(fit.var_rho * scale);
     out.plateau = std::exp(fit.a);
     return out;
+}
+
+} // namespace gran::scaling
+
+#include "io/numbers.hpp"
+
+namespace gran::scaling {
+
+Saturation find_saturation(std::vector<CrossoverRow>& rows, std::size_t min_fit)
+{
+    std::sort(rows.begin(), rows.end(), [](const CrossoverRow& a, const CrossoverRow& b) { return a.eps1 < b.eps1; });
+    const std::size_t m = rows.size();
+    std::optional<std::size_t> imax;
+    for (std::size_t i = 0; i < m; ++i)
+        if (rows[i].found && (!imax || rows[i].fit.Lstar > rows[*imax].fit.Lstar)) imax = i;
+    if (!imax) throw Failure("no curve has a crossover: no saturation length");
+    const Crossover& top = rows[*imax].fit;
+    std::size_t k = 0;
+    for (; k < m; ++k) {
+        const auto& r = rows[k];
+        if (r.found && top.Lstar - r.fit.Lstar <= std::hypot(r.fit.Lstar_err, top.Lstar_err)) break;
+        if (!r.found && k > *imax) break;
+    }
+    k = std::max(k, min_fit);
+    for (auto& r : rows) r.saturated = false;
+    Saturation s;
+    if (k >= m) { // nothing saturates (beyond the fit's minimum): the largest L* is a lower bound
+        s.Lsat = top.Lstar;
+        s.Lsat_err = top.Lstar_err;
+        s.max_eps = rows.back().eps1 + std::max(1.0, std::abs(rows.back().eps1));
+        return s;
+    }
+    double sw = 0, swl = 0;
+    std::vector<double> L;
+    for (std::size_t i = k; i < m; ++i) {
+        rows[i].saturated = true;
+        ++s.saturated;
+        if (!rows[i].found) continue;
+        const double e = rows[i].fit.Lstar_err, w = e > 0 ? 1 / (e * e) : 1;
+        sw += w;
+        swl += w * rows[i].fit.Lstar;
+        L.push_back(rows[i].fit.Lstar);
+    }
+    if (L.empty()) {
+        s.Lsat = top.Lstar;
+        s.Lsat_err = top.Lstar_err;
+    } else {
+        s.Lsat = swl / sw;
+        double ss = 0;
+        for (double x : L) ss += (x - s.Lsat) * (x - s.Lsat);
+        const double n = static_cast<double>(L.size());
+        const double scatter = L.size() > 1 ? std::sqrt(ss / (n - 1) / n) : 0;
+        s.Lsat_err = std::max(scatter, 1 / std::sqrt(sw));
+    }
+    s.max_eps = k > 0 ? (rows[k - 1].eps1 + rows[k].eps1) / 2 : rows[k].eps1;
+    s.saturated_from = rows[k].eps1;
+    return s;
+}
+
+void write_saturation(std::ostream& out, const Saturation& s)
+{
+    std::string text;
+    if (!s.saturated_from) text += "# saturated none\n";
+    text += "# param value err\n";
+    auto row = [&](const char* name, double v, double e) {
+        text += name;
+        text += ' ';
+        io::append_number(text, v);
+        text += ' ';
+        io::append_number(text, e);
+        text += '\n';
+    };
+    row("Lsat", s.Lsat, s.Lsat_err);
+    row("max_eps", s.max_eps, 0);
+    if (s.saturated_from) row("saturated_from", *s.saturated_from, 0);
+    row("nsaturated", static_cast<double>(s.saturated), 0);
+    out << text;
 }
 
 } // namespace gran::scaling

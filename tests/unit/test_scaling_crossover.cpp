@@ -68,3 +68,77 @@ TEST_CASE("a curve without a plateau, or too short, has no crossover", "[scaling
     short_curve.points.resize(3);
     CHECK_THROWS_AS(fit_crossover(short_curve), Failure);
 }
+
+TEST_CASE("a curve without a crossover is an answer of try_fit_crossover, not an error", "[scaling][crossover]")
+{
+    CHECK_FALSE(try_fit_crossover(broken(1e6, 0.5, 0.01, nullptr)).has_value());
+    CHECK(try_fit_crossover(broken(37, 0.5, 0.01, nullptr))->Lstar == Approx(37).epsilon(1e-3));
+    Curve short_curve = broken(4, 0.5, 0.01, nullptr);
+    short_curve.points.resize(3);
+    CHECK_THROWS_AS(try_fit_crossover(short_curve), Failure);
+}
+
+namespace {
+
+CrossoverRow row(double eps1, double Lstar, double err)
+{
+    CrossoverRow r;
+    r.eps1 = eps1;
+    r.found = Lstar > 0;
+    r.fit.eps1 = eps1;
+    r.fit.Lstar = Lstar;
+    r.fit.Lstar_err = err;
+    return r;
+}
+
+} // namespace
+
+TEST_CASE("L* that grows then stops gives the saturation length of the plateau", "[scaling][crossover]")
+{
+    // L* = 10, 14, 20, 30, then 40 +- 2, 41 +- 2, 39 +- 4 (given out of order): the
+    // curve at 0.005 is the first within sqrt(2^2 + 2^2) of the largest (41), so the
+    // last three are saturated; Lsat = (40/4 + 41/4 + 39/16) / (1/4 + 1/4 + 1/16),
+    // error max(1/sqrt(sum w), scatter) = 1/sqrt(9/16) = 4/3.
+    std::vector<CrossoverRow> rows{row(0.005, 40, 2), row(0.001, 10, 1), row(0.002, 14, 1), row(0.003, 20, 1),
+                                   row(0.004, 30, 2), row(0.006, 41, 2), row(0.007, 39, 4)};
+    const Saturation s = find_saturation(rows);
+    REQUIRE(s.saturated_from.has_value());
+    CHECK(*s.saturated_from == Approx(0.005));
+    CHECK(s.max_eps == Approx(0.0045));
+    CHECK(s.saturated == 3);
+    CHECK(s.Lsat == Approx((40.0 / 4 + 41.0 / 4 + 39.0 / 16) / (0.5625)));
+    CHECK(s.Lsat_err == Approx(4.0 / 3));
+    CHECK(rows[0].eps1 == 0.001);
+    CHECK_FALSE(rows[3].saturated);
+    CHECK(rows[4].saturated);
+    CHECK(rows[6].saturated);
+}
+
+TEST_CASE("saturation: the largest L* itself, or a missing crossover past it, saturates; the fit keeps its minimum",
+          "[scaling][crossover]")
+{
+    // The largest L* (30 at 0.004) lies within its own error: saturated from there, with
+    // the two curves past it that have no crossover; Lsat is the only saturated L*.
+    std::vector<CrossoverRow> rows{row(0.001, 10, 1), row(0.002, 15, 1), row(0.003, 20, 1), row(0.004, 30, 1),
+                                   row(0.005, 0, 0), row(0.006, 0, 0)};
+    Saturation s = find_saturation(rows);
+    CHECK(*s.saturated_from == Approx(0.004));
+    CHECK(s.max_eps == Approx(0.0035));
+    CHECK(s.Lsat == 30);
+    CHECK(s.Lsat_err == 1);
+    CHECK(s.saturated == 3);
+    // Three curves growing to the end and min_fit 3: nothing saturates; Lsat is the
+    // largest L* (a lower bound), max_eps above every curve.
+    std::vector<CrossoverRow> growing{row(0.001, 10, 1), row(0.002, 15, 1), row(0.003, 20, 1)};
+    s = find_saturation(growing);
+    CHECK_FALSE(s.saturated_from.has_value());
+    CHECK(s.saturated == 0);
+    CHECK(s.Lsat == 20);
+    CHECK(s.max_eps > 0.003);
+    // Saturated at once: min_fit curves are still kept for the collapse.
+    std::vector<CrossoverRow> flat{row(0.001, 30, 2), row(0.002, 30, 2), row(0.003, 30, 2), row(0.004, 30, 2)};
+    s = find_saturation(flat, 3);
+    CHECK(*s.saturated_from == Approx(0.004));
+    std::vector<CrossoverRow> none{row(0.001, 0, 0)};
+    CHECK_THROWS_AS(find_saturation(none), Failure);
+}
