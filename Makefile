@@ -75,6 +75,10 @@ deps:
 
 # CGAL translation units (named *_cgal.cpp) need IEEE rounding-mode awareness.
 $(B)/%_cgal.o: CXXFLAGS_ALL += -frounding-math
+# Eigen's vectorised kernels trip GCC 12's -Wmaybe-uninitialized (false positives inside
+# its AVX-512 intrinsics); silenced in the translation units that use Eigen only.
+EIGEN_UNITS := $(B)/lib/scaling/collapse.o $(B)/lib/scaling/bayes.o
+$(EIGEN_UNITS): CXXFLAGS_ALL += -Wno-maybe-uninitialized
 $(B)/%.o: %.cpp | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS_ALL) $(CXXFLAGS_ALL) -c $< -o $@

@@ -1,7 +1,9 @@
 // gran-collapse: exponents rho, nu (and ec) of the data collapse of curves at several eps1.
 #include "core/cli.hpp"
+#include "core/error.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
+#include "scaling/bayes.hpp"
 #include "scaling/bootstrap.hpp"
 #include "scaling/collapse.hpp"
 
@@ -16,15 +18,20 @@ int main(int argc, char** argv)
         "minimum-overlap safeguard; S is minimised over a grid, then locally (NLopt Subplex).\n"
         "Errors: with --bootstrap N --samples FILE, the standard deviation of N refits of\n"
         "resampled samples; otherwise 4 max(1, S) H^-1, H the Hessian of N S at the minimum\n"
-        "(or the profile of N S where it is not positive definite).");
-    std::string input = "-", y, exclude, normalize = "mesh", collapsed, samples, local_fit = "line";
+        "(or the profile of N S where it is not positive definite). --method bayes instead\n"
+        "maximises the likelihood of a Gaussian-process master curve (Harada 2011) and\n"
+        "reports the posterior's standard deviations (Laplace approximation). An exponent\n"
+        "the data do not bound is named on a '# unconstrained' line, with the error of a\n"
+        "value anywhere in the search box (and exit 1 with --strict).");
+    std::string input = "-", output, y, exclude, normalize = "mesh", collapsed, samples, local_fit = "line", method = "hh";
     std::optional<double> ec;
-    bool fit_ec = false;
+    bool fit_ec = false, strict = false;
     double ec_min = 0, ec_max = 0, max_eps = 1e300;
     gran::scaling::CollapseOptions options;
     gran::scaling::FitSettings settings;
     int bootstrap = 0, grid = 41;
     std::uint64_t seed = 1;
+    tool.output_option(output);
     tool.option("y", y, "COLUMN", "the value column (default: the only column X with an X_err)");
     tool.option("ec", ec, "EPS", "the critical strain, fixed");
     tool.flag("fit-ec", fit_ec, "fit ec too (searched above the largest eps1 in the fit)");
@@ -37,6 +44,7 @@ int main(int argc, char** argv)
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E (saturated)", false);
     tool.option("normalize", normalize, "HOW", "mesh (divide by the mesh-scale value) or none");
     tool.option("min-overlap", options.min_overlap, "F", "fraction of the points that must be compared");
+    tool.option("method", method, "M", "hh (Houdayer-Hartmann quality) or bayes (Gaussian-process likelihood)");
     tool.option("local-fit", local_fit, "HOW", "line (Houdayer-Hartmann) or quadratic (less interpolation bias)");
     tool.option("rho-min", settings.rho_min, "R", "search box of rho");
     tool.option("rho-max", settings.rho_max, "R", "search box of rho");
@@ -46,6 +54,7 @@ int main(int argc, char** argv)
     tool.option("collapsed", collapsed, "FILE", "write the collapsed points 'eps1 delta x y yerr used'");
     tool.option("bootstrap", bootstrap, "N", "bootstrap replicates over samples (needs --samples)");
     tool.option("samples", samples, "FILE", "per-sample long table (gran-mean --per-sample, joined with cat)");
+    tool.flag("strict", strict, "exit 1 when an exponent is not determined by the data");
     tool.seed_option(seed);
     tool.threads_option(settings.threads);
     tool.positional("longtable", input);
@@ -58,6 +67,8 @@ int main(int argc, char** argv)
         gran::cli::require(normalize == "mesh" || normalize == "none", "--normalize must be 'mesh' or 'none'");
         gran::cli::require(local_fit == "line" || local_fit == "quadratic", "--local-fit must be 'line' or 'quadratic'");
         options.quadratic = local_fit == "quadratic";
+        gran::cli::require(method == "hh" || method == "bayes", "--method must be 'hh' or 'bayes'");
+        gran::cli::require(method == "hh" || bootstrap == 0, "--method bayes gives posterior errors: no --bootstrap");
         gran::cli::require((bootstrap > 0) == !samples.empty(), "--bootstrap N and --samples FILE go together");
         gran::cli::require(bootstrap >= 0, "--bootstrap must not be negative");
         gran::cli::require(grid >= 3, "--grid must be at least 3");
@@ -86,26 +97,36 @@ int main(int argc, char** argv)
         sc::Prepared prep = sc::prepare_curves(raw, how);
         sc::CollapseProblem problem(prep.fit, options);
         sc::resolve_ec_range(problem, settings);
-        sc::FitResult fit = sc::fit_collapse(problem, settings);
+        sc::FitResult fit = method == "bayes" ? sc::bayes_fit_result(problem, prep.fit, settings)
+                                              : sc::fit_collapse(problem, settings);
         std::vector<std::pair<std::string, std::string>> meta{{"y", y}, {"normalize", normalize}};
+        if (method == "bayes") meta.emplace_back("method", "bayes");
         if (options.quadratic) meta.emplace_back("local-fit", local_fit);
         if (bootstrap > 0) {
             const sc::SampleTable st = sc::read_samples(gran::io::read_table(samples), y);
             sc::check_samples_match(st, raw);
             auto boot = sc::bootstrap_collapse(st, how, options, settings, fit.p, bootstrap, seed);
             fit.err = boot.err;
+            sc::widen_unconstrained(fit, settings);
             meta.emplace_back("errors", "bootstrap " + std::to_string(boot.replicates) + " seed " + std::to_string(seed));
         } else {
-            meta.emplace_back("errors", fit.hessian ? "curvature" : "profile");
+            meta.emplace_back("errors", method == "bayes" ? "posterior" : fit.hessian ? "curvature" : "profile");
         }
         // A minimum on the edge of the search box is no minimum: say so in the output.
         if (!fit.at_bound.empty()) meta.emplace_back("at-bound", fit.at_bound);
+        // An exponent the data do not bound is reported as such, never as a small error.
+        if (!fit.unconstrained.empty()) {
+            meta.emplace_back("unconstrained", fit.unconstrained);
+            if (strict)
+                throw gran::Failure("not determined by the data: " + fit.unconstrained +
+                                    " (the collapse quality stays flat up to the edge of the search box)");
+        }
         if (!collapsed.empty()) {
             gran::io::Output c(collapsed);
             sc::write_collapsed(c.stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));
             c.commit();
         }
-        gran::io::Output out("");
+        gran::io::Output out(output);
         sc::write_collapse_report(out.stream(), fit, fit_ec, meta);
         out.commit();
     });

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <nlopt.hpp>
 
 #include "core/cli.hpp"
@@ -183,53 +185,6 @@ double objective(const std::vector<double>& x, std::vector<double>& /*grad*/, vo
     const auto* o = static_cast<const Objective*>(data);
     Quality q = o->problem->quality(from_vector(x, *o->settings));
     return q.ok ? q.S : rejected;
-}
-
-/// Solve A x = b for a symmetric positive definite n x n A (row-major) by Cholesky;
-/// false unless A is finite and positive definite.
-bool solve_positive_definite(const std::vector<double>& A, const std::vector<double>& b, int n,
-                             std::vector<double>& x)
-{
-    std::vector<double> L(n * n, 0);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j <= i; ++j) {
-            double sum = A[i * n + j];
-            for (int k = 0; k < j; ++k) sum -= L[i * n + k] * L[j * n + k];
-            if (!std::isfinite(sum)) return false;
-            if (i == j) {
-                if (!(sum > 1e-300)) return false;
-                L[i * n + i] = std::sqrt(sum);
-            } else {
-                L[i * n + j] = sum / L[j * n + j];
-            }
-        }
-    std::vector<double> z(n);
-    for (int i = 0; i < n; ++i) {
-        double sum = b[i];
-        for (int k = 0; k < i; ++k) sum -= L[i * n + k] * z[k];
-        z[i] = sum / L[i * n + i];
-    }
-    x.assign(n, 0);
-    for (int i = n - 1; i >= 0; --i) {
-        double sum = z[i];
-        for (int k = i + 1; k < n; ++k) sum -= L[k * n + i] * x[k];
-        x[i] = sum / L[i * n + i];
-    }
-    return true;
-}
-
-/// Inverse of a symmetric positive definite n x n matrix; false when it is not.
-bool invert_positive_definite(const std::vector<double>& A, int n, std::vector<double>& inv)
-{
-    inv.assign(n * n, 0);
-    std::vector<double> e(n), col;
-    for (int c = 0; c < n; ++c) {
-        std::fill(e.begin(), e.end(), 0.0);
-        e[c] = 1;
-        if (!solve_positive_definite(A, e, n, col)) return false;
-        for (int r = 0; r < n; ++r) inv[r * n + c] = col[r];
-    }
-    return true;
 }
 
 double grid_value(double lo, double hi, int n, int k)
@@ -457,9 +412,11 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
         if (room > 0) step = std::min(step, room);
         h[d] = step;
     }
-    // Quadratic model in t = offset / h: c + sum g_a t_a + 1/2 sum_ab A_ab t_a t_b.
+    // Quadratic model in t = offset / h: c + sum g_a t_a + 1/2 sum_ab A_ab t_a t_b, fitted
+    // by least squares (normal equations, Cholesky).
     const int nq = 1 + dim + dim * (dim + 1) / 2;
-    std::vector<double> AtA(nq * nq, 0), Atb(nq, 0), basis(nq);
+    Eigen::MatrixXd AtA = Eigen::MatrixXd::Zero(nq, nq);
+    Eigen::VectorXd Atb = Eigen::VectorXd::Zero(nq), basis(nq);
     const double grid[5] = {-1, -0.5, 0, 0.5, 1};
     int count = 1;
     for (int d = 0; d < dim; ++d) count *= 5;
@@ -472,36 +429,86 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
         const double f = chi2(x);
         if (!std::isfinite(f)) continue;
         int k = 0;
-        basis[k++] = 1;
-        for (int a = 0; a < dim; ++a) basis[k++] = t[a];
+        basis(k++) = 1;
+        for (int a = 0; a < dim; ++a) basis(k++) = t[a];
         for (int a = 0; a < dim; ++a)
-            for (int b = 0; b <= a; ++b) basis[k++] = a == b ? t[a] * t[a] / 2 : t[a] * t[b];
-        for (int i = 0; i < nq; ++i) {
-            Atb[i] += basis[i] * f;
-            for (int j = 0; j < nq; ++j) AtA[i * nq + j] += basis[i] * basis[j];
-        }
+            for (int b = 0; b <= a; ++b) basis(k++) = a == b ? t[a] * t[a] / 2 : t[a] * t[b];
+        AtA.noalias() += basis * basis.transpose();
+        Atb.noalias() += f * basis;
         ++used;
     }
-    std::vector<double> coef;
-    bool solved = used >= 2 * nq && solve_positive_definite(AtA, Atb, nq, coef);
-    std::vector<double> H(dim * dim, 0);
-    if (solved) {
-        int k = 1 + dim;
-        for (int a = 0; a < dim; ++a)
-            for (int b = 0; b <= a; ++b) {
-                // Back from t to parameter units.
-                H[a * dim + b] = H[b * dim + a] = coef[k++] / (h[a] * h[b]);
-            }
+    bool solved = false;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(dim, dim);
+    if (used >= 2 * nq) {
+        const Eigen::LLT<Eigen::MatrixXd> normal(AtA);
+        if (normal.info() == Eigen::Success) {
+            const Eigen::VectorXd coef = normal.solve(Atb);
+            solved = coef.allFinite();
+            int k = 1 + dim;
+            for (int a = 0; a < dim; ++a)
+                for (int b = 0; b <= a; ++b) // back from t to parameter units
+                    H(a, b) = H(b, a) = coef(k++) / (h[a] * h[b]);
+        }
     }
-    std::vector<double> err(dim), inv;
-    fit.hessian = solved && invert_positive_definite(H, dim, inv);
+    // The covariance needs H positive definite: its Cholesky factor must exist.
+    Eigen::MatrixXd inv;
+    if (solved && H.allFinite()) {
+        const Eigen::LLT<Eigen::MatrixXd> llt(H);
+        if (llt.info() == Eigen::Success) {
+            inv = llt.solve(Eigen::MatrixXd::Identity(dim, dim));
+            solved = inv.allFinite() && (inv.diagonal().array() > 0).all();
+        } else {
+            solved = false;
+        }
+    } else {
+        solved = false;
+    }
+    fit.hessian = solved;
+    std::vector<double> err(dim);
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian)
-            err[d] = std::sqrt(curvature_calibration * 2 * scale * inv[d * dim + d]);
+            err[d] = std::sqrt(curvature_calibration * 2 * scale * inv(d, d));
         else // no usable curvature (a curved or flat valley): the profile of chi2
             err[d] = profile_error(problem, s, x0, d, h[d], N, S0, scale * curvature_calibration);
     }
+    // An exponent the data do not bound: at an edge of the search box (the other
+    // parameters at the optimum) chi2 has not risen beyond what the noise of S alone
+    // gives. On curves without a crossover S is a random function of nu whose values
+    // scatter by sqrt(2/N) (so chi2 by sqrt(2N)): a rise below c max(1, S_min)
+    // (1 + 3 sqrt(2N)) does not tell the edge from the optimum. Its error is then that
+    // of a value anywhere in the box, (upper - lower)/sqrt(12), and it is named in
+    // fit.unconstrained.
+    const char* names[3] = {"rho", "nu", "ec"};
+    const double flat = curvature_calibration * scale * (1 + 3 * std::sqrt(2 * N));
+    fit.unconstrained.clear();
+    for (int d = 0; d < dim; ++d) {
+        // A minimum on the edge of the box is not a determination either.
+        bool open = (" " + fit.at_bound + " ").find(std::string(" ") + names[d] + " ") != std::string::npos;
+        for (double edge : {lower[d], upper[d]}) {
+            std::vector<double> x = x0;
+            x[d] = edge;
+            if (x0[d] != edge && chi2(x) < flat) open = true;
+        }
+        if (!open) continue;
+        if (!fit.unconstrained.empty()) fit.unconstrained += ' ';
+        fit.unconstrained += names[d];
+    }
     fit.err = {err[0], err[1], s.fit_ec ? err[2] : 0.0};
+    widen_unconstrained(fit, s);
+}
+
+void widen_unconstrained(FitResult& fit, const FitSettings& s)
+{
+    auto widen = [&](const char* name, double& err, double lo, double hi) {
+        const std::string& u = fit.unconstrained;
+        const std::string n = name;
+        for (std::size_t at = u.find(n); at != std::string::npos; at = u.find(n, at + 1))
+            if ((at == 0 || u[at - 1] == ' ') && (at + n.size() == u.size() || u[at + n.size()] == ' '))
+                err = std::max(err, (hi - lo) / std::sqrt(12.0));
+    };
+    widen("rho", fit.err.rho, s.rho_min, s.rho_max);
+    widen("nu", fit.err.nu, s.nu_min, s.nu_max);
+    if (s.fit_ec) widen("ec", fit.err.ec, s.ec_min, s.ec_max);
 }
 
 std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::vector<Curve>& excluded,

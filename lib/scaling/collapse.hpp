@@ -85,6 +85,9 @@ struct FitResult {
     Quality q;
     bool hessian = true;   ///< false when the curvature matrix was not positive definite
     std::string at_bound;  ///< names of the parameters on the edge of the search box
+    /// Names of the parameters the data do not bound inside the search box (chi2 stays
+    /// within the one-sigma rise up to an edge); their errors are (upper - lower)/sqrt(12).
+    std::string unconstrained;
 };
 
 /// The default ec range when fitting it: (largest eps1, 2 * largest eps1], or the
@@ -111,8 +114,16 @@ CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings
 /// 3-sigma intervals held the truth in 92-100 % of 200 seeds). When H is not positive
 /// definite (a curved or flat valley), each error is instead the half width of the
 /// interval where the profile of chi2 (the other parameters minimised) stays below
-/// c max(1, S_min), and hessian = false.
+/// c max(1, S_min), and hessian = false. A parameter whose chi2 (the others at the
+/// minimum) at an edge of the search box stays below c max(1, S_min) (1 + 3 sqrt(2N)),
+/// within the noise of S itself, or whose minimum lies on the edge of the box (at_bound),
+/// is unconstrained: named in fit.unconstrained, error (upper - lower)/sqrt(12).
 void curvature_errors(const CollapseProblem& problem, const FitSettings& settings, FitResult& fit);
+
+/// Raise the error of every parameter named in fit.unconstrained to (upper - lower)/sqrt(12),
+/// the spread of a value anywhere in the search box (also after a bootstrap, whose refits
+/// from the optimum would otherwise stay put on a flat quality). settings: resolved ranges.
+void widen_unconstrained(FitResult& fit, const FitSettings& settings);
 
 /// The points of a collapse for plotting: eps1 delta x y yerr used, one row per point
 /// of every curve with Delta > 0.

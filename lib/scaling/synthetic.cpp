@@ -25,8 +25,9 @@ CurveSet make_family(const SyntheticFamily& f, Random* noise)
             Point p;
             p.L = f.L0 * std::pow(f.ratio, k);
             p.y = std::pow(p.L, -f.rho) * f.H(p.L * std::pow(delta, f.nu));
-            if (noise) p.y *= std::exp(f.rel_err * normal(*noise));
-            p.yerr = f.rel_err * p.y;
+            const double s = f.rel_err * (f.err_factor ? f.err_factor(k) : 1.0);
+            if (noise) p.y *= std::exp(s * normal(*noise));
+            p.yerr = s * p.y;
             p.level = f.levels - 1 - k;
             p.mesh = k == 0;
             c.points.push_back(p);

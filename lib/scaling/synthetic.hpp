@@ -17,13 +17,17 @@ struct SyntheticFamily {
     int levels = 10;
     std::function<double(double)> H = [](double x) { return 1 + x; };
     double rel_err = 0.02;   ///< standard error of ln y given to every point
+    /// Heteroscedastic errors: when set, the standard error of ln y at scale index k
+    /// (k = 0 the mesh row) is rel_err * err_factor(k).
+    std::function<double(int)> err_factor;
 };
 
 /// A standard normal deviate (Box–Muller on Random's uniform, platform independent).
 double normal(Random& random);
 
 /// The planted curves; with noise, ln y is drawn from N(ln y_true, rel_err^2) and the
-/// error given is rel_err * y (so ln y has standard error rel_err). The first point of
+/// error given is rel_err * y (so ln y has standard error rel_err; times err_factor(k)
+/// when set). The first point of
 /// each curve is its mesh row.
 CurveSet make_family(const SyntheticFamily& f, Random* noise = nullptr);
 

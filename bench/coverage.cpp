@@ -1,0 +1,155 @@
+// Coverage of the collapse errors (issue 13): planted families y = L^-rho H(L/L*),
+// L* = xi0 Delta^-nu, 7 curves of 11 scales a factor 2 apart, Gaussian noise on ln y
+// with the matching error column, at several noise levels, with homoscedastic and
+// heteroscedastic errors, ec fixed and fitted; for each, the fraction of ensembles whose
+// true rho, nu, ec lie within 1 and 2 reported errors, and the mean pull
+// (estimate - truth) / error, which shows a bias.
+// Usage: coverage [--seeds N] [--method hh|quadratic|bayes] [--normalize none|mesh]
+//                 [--quick]   (table on standard output)
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "scaling/bayes.hpp"
+#include "scaling/collapse.hpp"
+#include "scaling/curves.hpp"
+#include "scaling/synthetic.hpp"
+
+using namespace gran;
+using namespace gran::scaling;
+
+namespace {
+
+constexpr double rho0 = 0.6, nu0 = 1.2, ec0 = 0.05, xi0 = 8;
+
+struct Config {
+    double noise;
+    bool hetero, fit_ec;
+};
+
+struct Tally {
+    int n = 0, failed = 0, in1[3] = {}, in2[3] = {};
+    double pull[3] = {}, seconds = 0;
+};
+
+SyntheticFamily family(const Config& c)
+{
+    SyntheticFamily f;
+    f.rho = rho0;
+    f.nu = nu0;
+    f.ec = ec0;
+    f.eps1 = {0.01, 0.015, 0.02, 0.025, 0.03, 0.035, 0.04}; // Delta = 0.8 ... 0.2
+    f.L0 = 1;
+    f.ratio = 2;
+    f.levels = 11;
+    // A small-scale power law L^-rho meeting a plateau at L*: y L^rho = H(L Delta^nu).
+    f.H = [](double x) { return std::pow(1 + (x / xi0) * (x / xi0), rho0 / 2); };
+    f.rel_err = c.noise;
+    // Heteroscedastic: fewer cells at large scales, so larger errors there (0.5 to 2 times).
+    if (c.hetero) f.err_factor = [](int k) { return 0.5 * std::pow(4.0, k / 10.0); };
+    return f;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    int seeds = 20;
+    std::string method = "hh", normalize = "mesh";
+    for (int a = 1; a < argc; ++a) {
+        const std::string arg = argv[a];
+        if (arg == "--seeds" && a + 1 < argc) seeds = std::atoi(argv[++a]);
+        else if (arg == "--method" && a + 1 < argc) method = argv[++a];
+        else if (arg == "--normalize" && a + 1 < argc) normalize = argv[++a];
+        else if (arg == "--quick") seeds = 5;
+        else {
+            std::fprintf(stderr, "usage: coverage [--seeds N] [--method hh|quadratic|bayes] [--normalize none|mesh] [--quick]\n");
+            return 2;
+        }
+    }
+    std::vector<Config> configs;
+    for (bool fit_ec : {false, true})
+        for (bool hetero : {false, true})
+            for (double noise : {0.01, 0.03, 0.1}) configs.push_back({noise, hetero, fit_ec});
+
+    std::printf("# method %s normalize %s seeds %d\n", method.c_str(), normalize.c_str(), seeds);
+    std::printf("# truth rho %g nu %g ec %g; 7 curves (Delta 0.8 ... 0.2) x 11 scales, ratio 2\n", rho0, nu0, ec0);
+    std::printf("# noise errors ec n failed rho_1s rho_2s rho_pull nu_1s nu_2s nu_pull ec_1s ec_2s ec_pull cpu_s\n");
+    Tally total[2];
+    for (const Config& c : configs) {
+        Tally t;
+        for (int seed = 1; seed <= seeds; ++seed) {
+            Random random(static_cast<std::uint64_t>(seed) * 7919 + static_cast<std::uint64_t>(c.noise * 1000) +
+                          (c.hetero ? 100000 : 0) + (c.fit_ec ? 1000000 : 0));
+            Preparation how;
+            how.normalize = normalize == "mesh";
+            Prepared prep = prepare_curves(make_family(family(c), &random), how);
+            const auto start = std::chrono::steady_clock::now();
+            CollapseParams p, e;
+            try {
+                FitSettings s;
+                s.fit_ec = c.fit_ec;
+                s.ec = ec0;
+                if (method == "bayes") {
+                    BayesSettings b;
+                    b.fit = s;
+                    const BayesResult r = bayes_collapse(prep.fit, {}, b);
+                    p = r.p;
+                    e = r.err;
+                } else {
+                    CollapseOptions o;
+                    o.quadratic = method == "quadratic";
+                    CollapseProblem problem(prep.fit, o);
+                    FitResult r = fit_collapse(problem, s);
+                    p = r.p;
+                    e = r.err;
+                }
+            } catch (const Failure&) {
+                ++t.failed;
+                continue;
+            }
+            t.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double truth[3] = {rho0, nu0, ec0}, est[3] = {p.rho, p.nu, p.ec}, err[3] = {e.rho, e.nu, e.ec};
+            ++t.n;
+            for (int d = 0; d < (c.fit_ec ? 3 : 2); ++d) {
+                const double dev = std::abs(est[d] - truth[d]);
+                t.in1[d] += dev <= err[d];
+                t.in2[d] += dev <= 2 * err[d];
+                t.pull[d] += err[d] > 0 ? (est[d] - truth[d]) / err[d] : 0;
+            }
+        }
+        auto frac = [](int k, int n) { return n ? 100.0 * k / n : 0.0; };
+        std::printf("%g %s %s %d %d", c.noise, c.hetero ? "hetero" : "homo", c.fit_ec ? "fitted" : "fixed", t.n,
+                    t.failed);
+        for (int d = 0; d < 3; ++d) {
+            if (d == 2 && !c.fit_ec) std::printf(" - - -");
+            else std::printf(" %.1f %.1f %+.2f", frac(t.in1[d], t.n), frac(t.in2[d], t.n), t.n ? t.pull[d] / t.n : 0);
+        }
+        std::printf(" %.1f\n", t.seconds);
+        std::fflush(stdout);
+        Tally& all = total[c.fit_ec];
+        all.n += t.n;
+        all.failed += t.failed;
+        all.seconds += t.seconds;
+        for (int d = 0; d < 3; ++d) {
+            all.in1[d] += t.in1[d];
+            all.in2[d] += t.in2[d];
+            all.pull[d] += t.pull[d];
+        }
+    }
+    for (int f = 0; f < 2; ++f) {
+        const Tally& t = total[f];
+        std::printf("all all %s %d %d", f ? "fitted" : "fixed", t.n, t.failed);
+        for (int d = 0; d < 3; ++d) {
+            if (d == 2 && !f) std::printf(" - - -");
+            else std::printf(" %.1f %.1f %+.2f", 100.0 * t.in1[d] / t.n, 100.0 * t.in2[d] / t.n, t.pull[d] / t.n);
+        }
+        std::printf(" %.1f\n", t.seconds);
+    }
+    return 0;
+}
