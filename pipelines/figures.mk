@@ -36,6 +36,8 @@ PIPE_FIG ?= figures/$(SCALE)
 #   P_BIG_MAP_LEVEL      level of the large sample's maps (fig2)
 #   P_FIG3_EPS P_FIG3_W  fig3's window on the shipped 2 500-grain sample
 #   P_THREADS            threads per DEM job (make -j runs jobs side by side)
+#   P_BOOT P_BOOT_MIN    bootstrap replicates over samples for the errors of eps_cv,
+#                        eps_peak and the exponents, used from P_BOOT_MIN samples on
 ifneq ($(filter $(SCALE),paper paper1),)
 P_I := 5e-5
 P_EPS := 0.025
@@ -73,7 +75,7 @@ P_BIG_MAP_LEVEL := 3
 P_FIG3_EPS := 2e-3
 P_THREADS := 1
 else ifeq ($(SCALE),quick)
-P_NSAMP := 4
+P_NSAMP := 5
 P_N := 1000
 P_I := 1e-4
 P_EPS := 0.02
@@ -101,6 +103,8 @@ P_FIG7_WINDOWS ?= 5e-6 1.7e-5 5.7e-5 2e-4 6.8e-4 2.4e-3
 P_FIG3_EPS ?= 5e-3
 P_FIG3_W ?= 1e-3
 P_SHUFFLE_SEED ?= 77
+P_BOOT ?= 200
+P_BOOT_MIN ?= 5
 P_FIG3_SAMPLE := data_samples/pipe/fig3-2500.gran
 
 P_O := $(PIPE_OUT)
@@ -151,12 +155,12 @@ endef
 $(foreach s,$(P_SAMPLES),$(eval $(call p_sample,$s,$(P_N),$(shell echo $$(( $(P_SEED0) + 10#$(s:s%=%) ))))))
 $(if $(P_BIG_N),$(eval $(call p_sample,big,$(P_BIG_N),$(P_BIG_SEED))))
 
-# The ensemble's mean curve and its maxima (eps_cv, eps_peak), then the stages.
-$(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt &: $(call p_deps,$(P_CURVES)) pipelines/ensemble_curve.awk
+# The ensemble's mean curve and its maxima (eps_cv, eps_peak, with errors over
+# samples: the bootstrap from P_BOOT_MIN samples on), then the stages.
+$(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt &: $(call p_deps,$(P_CURVES)) | $(call P_T,curve)
 	@mkdir -p $(@D)
-	awk -v de=$(P_CURVE_EVERY) -v smooth=$(P_SMOOTH) -v mean=$(P_O)/curves/mean.txt.tmp \
-	    -f pipelines/ensemble_curve.awk $(P_CURVES) > $(P_O)/curves/peaks.txt.tmp
-	mv $(P_O)/curves/mean.txt.tmp $(P_O)/curves/mean.txt && mv $(P_O)/curves/peaks.txt.tmp $(P_O)/curves/peaks.txt
+	$(BIN)/gran-curve --bin $(P_CURVE_EVERY) --smooth $(P_SMOOTH) --bootstrap $(P_BOOT) --min-bootstrap $(P_BOOT_MIN) \
+	    --mean $(P_O)/curves/mean.txt -o $(P_O)/curves/peaks.txt $(P_IN)
 P_STAGES_SH = bash pipelines/stages.sh $(P_O)/stages $(P_O)/curves/peaks.txt "$(P_DIV_DELTAS)" "$(P_SHEAR_DELTAS)" $(P_BIG_W)
 $(P_O)/stages.stamp: $(call p_deps,$(P_O)/curves/peaks.txt) pipelines/stages.sh
 	$(P_STAGES_SH)
@@ -193,15 +197,16 @@ p_band_level = $(shell echo $$(( $(if $(filter big,$1),$(P_BIG_MAP_LEVEL),$(P_MA
 p_win_words = $(subst /, ,$(subst -w, ,$1))
 $(foreach t,$(P_WIN_SET),$(eval $(call p_window,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t)),$(word 3,$(call p_win_words,$t)),$(call p_level,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t))-w$(word 3,$(call p_win_words,$t))))))
 
-# Ensemble means of one window over samples, tagged with the stage's eps1.
-# $(call p_mean,KIND,WIN,SAMPLES) with KIND cg or null. A single sample (the
-# 45 000-grain one of fig7, the paper1 scale) has no ensemble error: its table is
-# only reshaped (errors 0), which plots but cannot weight a collapse fit.
+# Ensemble means of one window over samples, tagged with the stage's eps1, and the
+# samples themselves (.samples: the input of the collapse bootstrap, samples numbered
+# in the same order at every stage). $(call p_mean,KIND,WIN,SAMPLES) with KIND cg or
+# null. A single sample (the 45 000-grain one of fig7, the paper1 scale) has no
+# ensemble error: its errors are 0, which plots but cannot weight a collapse fit.
 define p_mean
-$(P_O)/mean/$1/$2.txt: $(call p_deps,$(foreach s,$3,$(P_O)/$1/$s/$2.txt) $(P_O)/stages/$(firstword $(subst -w, ,$2))) | $(call P_T,mean)
+$(P_O)/mean/$1/$2.txt $(P_O)/mean/$1/$2.samples &: $(call p_deps,$(foreach s,$3,$(P_O)/$1/$s/$2.txt) $(P_O)/stages/$(firstword $(subst -w, ,$2))) | $(call P_T,mean)
 	@mkdir -p $$(@D)
-	$(if $(word 2,$3),$(BIN)/gran-mean $(foreach s,$3,$(P_O)/$1/$s/$2.txt) --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) -o $$@,\
-	awk -v tag=eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) -f pipelines/one_mean.awk $(P_O)/$1/$3/$2.txt > $$@.tmp && mv $$@.tmp $$@)
+	$(BIN)/gran-mean $(foreach s,$3,$(P_O)/$1/$s/$2.txt) --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) \
+	    --per-sample $(P_O)/mean/$1/$2.samples -o $(P_O)/mean/$1/$2.txt
 endef
 $(foreach k,cg null,$(foreach w,$(P_DIV_WINS) $(P_SHEAR_WINS),$(eval $(call p_mean,$k,$w,$(P_SAMPLES)))))
 $(foreach w,$(P_FIG7_WINS),$(eval $(call p_mean,cg,$w,$(P_FIG7_SAMPLES))))
@@ -216,26 +221,28 @@ pipe-windows: $(P_CURVES) $(foreach t,$(P_PASS2),$(P_O)/cg/$t.txt $(P_O)/null/$t
 # --- scaling analysis ----------------------------------------------------------
 P_DIV_MEANS := $(call p_means,cg,$(P_DIV_WINS))
 P_SHEAR_MEANS := $(call p_means,cg,$(P_SHEAR_WINS))
-$(P_O)/div/long.txt: $(call p_deps,$(P_DIV_MEANS))
+# Errors of the fitted exponents: the bootstrap over whole samples (P_BOOT replicates)
+# from P_BOOT_MIN samples on, the curvature rule of gran-collapse below that.
+p_boot = $(if $(filter 1,$(shell test $(P_NSAMP) -ge $(P_BOOT_MIN) && echo 1)),--bootstrap $(P_BOOT) --samples $1)
+$(P_O)/div/long.txt $(P_O)/div/samples.txt &: $(call p_deps,$(P_DIV_MEANS))
 	@mkdir -p $(@D)
-	cat $(P_IN) > $@.tmp && mv $@.tmp $@
-$(P_O)/shear/long.txt: $(call p_deps,$(P_SHEAR_MEANS))
+	cat $(P_IN) > $(P_O)/div/long.txt.tmp && cat $(P_IN:.txt=.samples) > $(P_O)/div/samples.txt
+	mv $(P_O)/div/long.txt.tmp $(P_O)/div/long.txt
+$(P_O)/shear/long.txt $(P_O)/shear/samples.txt &: $(call p_deps,$(P_SHEAR_MEANS))
 	@mkdir -p $(@D)
-	cat $(P_IN) > $@.tmp && mv $@.tmp $@
+	cat $(P_IN) > $(P_O)/shear/long.txt.tmp && cat $(P_IN:.txt=.samples) > $(P_O)/shear/samples.txt
+	mv $(P_O)/shear/long.txt.tmp $(P_O)/shear/long.txt
 $(P_O)/div/collapse.txt $(P_O)/div/collapsed.txt &: $(call p_deps,$(P_O)/div/long.txt $(P_O)/stages/cv) | $(call P_T,collapse)
-	$(LAUNCH) $(BIN)/gran-collapse $< --y div --ec $$(cat $(P_O)/stages/cv) -q \
-	    --collapsed $(P_O)/div/collapsed.txt > $(P_O)/div/collapse.txt.tmp
-	mv $(P_O)/div/collapse.txt.tmp $(P_O)/div/collapse.txt
-$(P_O)/shear/crossover.txt: $(call p_deps,$(P_SHEAR_MEANS)) pipelines/crossover.sh | $(call P_T,crossover)
-	@mkdir -p $(@D)
-	bash pipelines/crossover.sh $(BIN) shear $(P_SHEAR_MEANS) > $@.tmp && mv $@.tmp $@
-$(P_O)/shear/saturation.txt: $(call p_deps,$(P_O)/shear/crossover.txt) pipelines/saturation.awk
-	awk -f pipelines/saturation.awk $< > $@.tmp && mv $@.tmp $@
+	$(LAUNCH) $(BIN)/gran-collapse $< --y div --ec $$(cat $(P_O)/stages/cv) -q $(call p_boot,$(P_O)/div/samples.txt) \
+	    --collapsed $(P_O)/div/collapsed.txt -o $(P_O)/div/collapse.txt
+# L* of each shear curve (found = 0 where a curve has no crossover inside its scales)
+# and the saturation: the saturated curves are left out of the shear collapse.
+$(P_O)/shear/crossover.txt $(P_O)/shear/saturation.txt &: $(call p_deps,$(P_O)/shear/long.txt) | $(call P_T,crossover)
+	$(BIN)/gran-crossover --y shear --allow-none $< --saturation $(P_O)/shear/saturation.txt -o $(P_O)/shear/crossover.txt
 $(P_O)/shear/collapse.txt $(P_O)/shear/collapsed.txt &: $(call p_deps,$(P_O)/shear/long.txt $(P_O)/shear/saturation.txt) | $(call P_T,collapse)
-	$(LAUNCH) $(BIN)/gran-collapse $< --y shear --fit-ec \
+	$(LAUNCH) $(BIN)/gran-collapse $< --y shear --fit-ec $(call p_boot,$(P_O)/shear/samples.txt) \
 	    --max-eps $$(awk '$$1 == "max_eps" { print $$2 }' $(P_O)/shear/saturation.txt) \
-	    --collapsed $(P_O)/shear/collapsed.txt -q > $(P_O)/shear/collapse.txt.tmp
-	mv $(P_O)/shear/collapse.txt.tmp $(P_O)/shear/collapse.txt
+	    --collapsed $(P_O)/shear/collapsed.txt -q -o $(P_O)/shear/collapse.txt
 # eps_cs is a stage too (the shear map, the window-size study), set by the fit.
 $(P_O)/stages-cs.stamp: $(call p_deps,$(P_O)/shear/collapse.txt)
 	bash pipelines/stage_cs.sh $(P_O)/stages $<

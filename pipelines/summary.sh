@@ -1,15 +1,28 @@
 #!/usr/bin/env bash
-# figures/SCALE/summary.txt: the key numbers of DESIGN section 8, "key value err",
-# lengths in units of D_max (the largest grain diameter of the ensemble).
+# figures/SCALE/summary.txt: the key numbers of DESIGN section 8, "key value err kind",
+# lengths in units of D_max (the largest grain diameter of the ensemble). kind is the
+# kind of error, as the tool that measured the number states it on its "# errors" line:
+# bootstrap (over whole samples), scatter (standard error of per-sample estimates),
+# curvature or profile (gran-collapse's rules for a fit without samples), none; the
+# saturation length carries "fit" (its crossover fits), the band width "scatter+bin".
+# A fit whose exponent is undetermined says so: kind "unconstrained".
 # usage: summary.sh PEAKS DIV_COLLAPSE SHEAR_COLLAPSE SATURATION BAND DMAX
 set -euo pipefail
 peaks=$1 div=$2 shear=$3 sat=$4 band=$5 dmax=$6
-row() { # row KEY FILE PARAM: value and err of PARAM's line
-    awk -v k="$1" -v p="$3" '$1 == p { printf "%s %.6g %.3g\n", k, $2, $3; found = 1 } END { exit !found }' "$2" ||
+kind() { # kind FILE PARAM: the error kind of FILE ("# errors KIND ..."), or unconstrained
+    awk -v p="$2" '$1 == "#" && $2 == "errors" { k = $3 }
+        $1 == "#" && $2 == "unconstrained" { for (i = 3; i <= NF; i++) if ($i == p) u = 1 }
+        END { if (k == "") { print "summary.sh: " FILENAME ": no \"# errors\" line" > "/dev/stderr"; exit 1 }
+              print u ? "unconstrained" : k }' "$1"
+}
+row() { # row KEY FILE PARAM: value, err and error kind of PARAM's line
+    local k
+    k=$(kind "$2" "$3")
+    awk -v k="$1" -v p="$3" -v kind="$k" '$1 == p { printf "%s %.6g %.3g %s\n", k, $2, $3, kind; found = 1 } END { exit !found }' "$2" ||
         { echo "summary.sh: $2: no '$3' row" >&2; exit 1; }
 }
 d=$(cat "$dmax")
-echo "# key value err"
+echo "# key value err kind"
 row eps_cv "$peaks" eps_cv
 row eps_peak "$peaks" eps_peak
 row rho_v "$div" rho
@@ -17,7 +30,8 @@ row nu_v "$div" nu
 row rho_s "$shear" rho
 row nu_s "$shear" nu
 row eps_cs "$shear" ec
-awk -v d="$d" '$1 == "Lsat" { printf "Lsat_over_Dmax %.6g %.3g\n", $2 / d, $3 / d }' "$sat"
+awk -v d="$d" '$1 == "Lsat" { printf "Lsat_over_Dmax %.6g %.3g fit\n", $2 / d, $3 / d; found = 1 } END { exit !found }' "$sat" ||
+    { echo "summary.sh: $sat: no 'Lsat' row" >&2; exit 1; }
 # Band width: mean over the maps, standard error combined with the profile's bin
 # resolution (bin / sqrt(12)).
 awk -v d="$d" '$1 == "width" { n++; w[n] = $2; s += $2; bin = $8 }
@@ -25,5 +39,5 @@ awk -v d="$d" '$1 == "width" { n++; w[n] = $2; s += $2; bin = $8 }
         if (!n) { print "summary.sh: no band width measured" > "/dev/stderr"; exit 1 }
         m = s / n; v = 0; for (i = 1; i <= n; i++) v += (w[i] - m) ^ 2
         se2 = n > 1 ? v / (n - 1) / n : 0
-        printf "band_width_over_Dmax %.6g %.3g\n", m / d, sqrt(se2 + bin * bin / 12) / d
+        printf "band_width_over_Dmax %.6g %.3g scatter+bin\n", m / d, sqrt(se2 + bin * bin / 12) / d
     }' "$band"

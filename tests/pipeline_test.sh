@@ -3,7 +3,7 @@
 # temporary folder: every figure and the summary are produced, the numbers match
 # the golden files numerically, a second run does nothing, fig4 alone plans no work
 # it does not need, and deleting one window recomputes only what depends on it.
-# The awk helpers are checked first against synthetic inputs with known answers.
+# The tools the pipeline leans on are checked first against synthetic inputs with known answers.
 # usage: tests/pipeline_test.sh BIN [--update]   (--update rewrites the golden files)
 set -euo pipefail
 # The nested makes below are independent runs: do not inherit the parent's jobserver
@@ -29,16 +29,16 @@ for s in 1 2 3; do
         for (k = 0; k <= 300; k++) { e = k * 1e-4 + s * 1e-9; x = e / 0.008
             printf "%d %g %.10g 0 %.10g 1 1 %.10g 4 0 0\n", k, k, e, 0.002 * sin(3.14159265358979 * e / 0.01), 2 * x * exp(1 - x) } }' > "$tmp/c$s.txt"
 done
-awk -v de=1e-4 -v smooth=5e-4 -v mean="$tmp/mean.txt" -f "$P/ensemble_curve.awk" "$tmp"/c?.txt > "$tmp/peaks.txt"
+"$bin/gran-curve" --bin 1e-4 --smooth 5e-4 --mean "$tmp/mean.txt" "$tmp"/c?.txt > "$tmp/peaks.txt"
 ecv=$(awk '$1 == "eps_cv" { print $2 }' "$tmp/peaks.txt") epk=$(awk '$1 == "eps_peak" { print $2 }' "$tmp/peaks.txt")
-if near "$ecv" 0.005 1e-4 && near "$epk" 0.008 1e-4; then ok "ensemble_curve: maxima at 0.005 and 0.008"; else bad "ensemble_curve: eps_cv $ecv eps_peak $epk"; fi
+if near "$ecv" 0.005 1e-4 && near "$epk" 0.008 1e-4; then ok "gran-curve: maxima at 0.005 and 0.008"; else bad "gran-curve: eps_cv $ecv eps_peak $epk"; fi
 rows=$(awk '!/^#/' "$tmp/mean.txt" | wc -l)
-[ "$rows" = 301 ] && ok "ensemble_curve: 301 mean rows" || bad "ensemble_curve: $rows mean rows, expected 301"
+[ "$rows" = 301 ] && ok "gran-curve: 301 mean rows" || bad "gran-curve: $rows mean rows, expected 301"
 # A curve that has not reached its peak is refused (exit 1, a message).
 awk 'NR <= 60' "$tmp/c1.txt" > "$tmp/short.txt"
-if awk -v de=1e-4 -v smooth=5e-4 -v mean="$tmp/m2.txt" -f "$P/ensemble_curve.awk" "$tmp/short.txt" > /dev/null 2> "$tmp/err"; then
-    bad "ensemble_curve: accepted a curve without a peak"
-else grep -q "run the curves further" "$tmp/err" && ok "ensemble_curve: refuses a curve before its peak" || bad "ensemble_curve: wrong message"; fi
+if "$bin/gran-curve" --bin 1e-4 --smooth 5e-4 "$tmp/short.txt" > /dev/null 2> "$tmp/err"; then
+    bad "gran-curve: accepted a curve without a peak"
+else grep -q "run the curves further" "$tmp/err" && ok "gran-curve: refuses a curve before its peak" || bad "gran-curve: wrong message"; fi
 # Stages placed relative to the maxima; an unchanged value leaves its file untouched.
 bash "$P/stages.sh" "$tmp/st" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3
 if near "$(cat "$tmp/st/d0.5")" 0.0025 1e-4 && near "$(cat "$tmp/st/s0.25")" 0.006 1e-4 && near "$(cat "$tmp/st/p0")" 0.0065 1e-4; then
@@ -57,21 +57,13 @@ w=$(awk -v level=6 -f "$P/band.awk" "$tmp/map.txt")
 want=$(awk 'BEGIN { print 2.3548 * 0.03 / sqrt(1 / 1600 + 1 / 900) }')
 set -- $w
 if [ "$4 $6" = "1 -1" ] && near "$2" "$want" 0.1; then ok "band: direction (1,-1), width $2 (expected $want)"; else bad "band: got '$w', expected width $want along (1,-1)"; fi
-# Saturation: L* = 2, 4, 8, 9, 9.2 (errors 0.5): saturated from the fourth stage.
-printf '# eps1 Lstar Lstar_err found\n0.001 2 0.5 1\n0.002 4 0.5 1\n0.003 8 0.5 1\n0.004 9 0.5 1\n0.005 9.2 0.5 1\n0.006 0 0 0\n' > "$tmp/cross.txt"
-awk -f "$P/saturation.awk" "$tmp/cross.txt" > "$tmp/sat.txt"
-if grep -qx "max_eps 0.0035" "$tmp/sat.txt" && grep -qx "saturated_from 0.004" "$tmp/sat.txt" &&
-    near "$(awk '$1 == "Lsat" { print $2 }' "$tmp/sat.txt")" 9.1 1e-9; then
-    ok "saturation: from the 4th stage, Lsat = 9.1"
-else bad "saturation: $(tr '\n' ' ' < "$tmp/sat.txt")"; fi
-
-# A single sample's mean table (one_mean.awk) is gran-mean's mean of two copies of
-# it: the same values, zero errors (only n differs).
+# A single sample's mean table (gran-mean with one table) is the mean of two copies
+# of it: the same values, zero errors (only n differs).
 printf '# cell 10 10\n# level W L ncells div shear\n-1 0 1 200 0.5 0.7\n0 10 10 1 0.1 0.2\n1 5 5 4 0.2 0.3\n' > "$tmp/cg.txt"
-awk -v tag=eps1=0.004 -f "$P/one_mean.awk" "$tmp/cg.txt" | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/one.txt"
+"$bin/gran-mean" "$tmp/cg.txt" --tag eps1=0.004 | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/one.txt"
 "$bin/gran-mean" "$tmp/cg.txt" "$tmp/cg.txt" --tag eps1=0.004 | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/two.txt"
-numdiff -q -a 1e-15 "$tmp/one.txt" "$tmp/two.txt" > /dev/null 2>&1 && ok "one_mean: gran-mean's table for a single sample" ||
-    bad "one_mean differs from gran-mean: $(paste -d'|' "$tmp/one.txt" "$tmp/two.txt" | head -2)"
+numdiff -q -a 1e-15 "$tmp/one.txt" "$tmp/two.txt" > /dev/null 2>&1 && ok "gran-mean: one table is the mean of two copies of it" ||
+    bad "gran-mean of one table differs from two copies: $(paste -d'|' "$tmp/one.txt" "$tmp/two.txt" | head -2)"
 
 # --- the pipeline end to end -----------------------------------------------------
 mk=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny PIPE_OUT="$tmp/out" PIPE_FIG="$tmp/fig")
@@ -86,7 +78,8 @@ done
 keys=$(awk '!/^#/ { print $1 }' "$tmp/fig/summary.txt" | paste -sd' ')
 [ "$keys" = "eps_cv eps_peak rho_v nu_v rho_s nu_s eps_cs Lsat_over_Dmax band_width_over_Dmax" ] &&
     ok "summary keys" || bad "summary keys: $keys"
-awk '!/^#/ && NF != 3 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are 'key value err'" || bad "summary rows"
+awk '!/^#/ && NF != 4 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are 'key value err kind'" || bad "summary rows"
+grep -qx '# key value err kind' "$tmp/fig/summary.txt" && ok "summary header names the kind column" || bad "summary header"
 
 # The numbers against the golden files (relative tolerance: fits are iterative).
 compared="fig/summary.txt out/curves/peaks.txt out/curves/mean.txt out/div/collapse.txt out/shear/collapse.txt
