@@ -16,6 +16,11 @@ gp() {
     for fmt in png pdf; do
         gnuplot -e "fmt='$fmt'; out='$figdir/.$fig.tmp.$fmt'; dir='$dat'; $vars" \
             "$here/common.gp" "$here/$script"
+        # Cairo stamps the PDF with its creation time; a fixed date of the same
+        # length (the cross-reference offsets stay valid) makes reruns byte-identical.
+        if [ "$fmt" = pdf ]; then
+            LC_ALL=C perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:20000101000000Z)}g' "$figdir/.$fig.tmp.pdf"
+        fi
         mv "$figdir/.$fig.tmp.$fmt" "$figdir/$fig.$fmt"
     done
 }
@@ -38,7 +43,7 @@ interp() {
 }
 # percentile P FILE COL: the P-th percentile of a column of numbers.
 percentile() {
-    awk -v k="$3" '!/^#/ && NF { print ($k < 0 ? -$k : $k) }' "$2" | sort -g |
+    awk -v k="$3" '!/^#/ && NF && $k != "NaN" { print ($k < 0 ? -$k : $k) }' "$2" | sort -g |
         awk -v p="$1" '{ v[NR] = $1 } END { i = int(p / 100 * NR); if (i < 1) i = 1; print v[i] }'
 }
 # errnote TABLE: what the errors of a tool's "# param value err" table are, for a legend.
