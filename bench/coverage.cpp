@@ -4,7 +4,7 @@
 // heteroscedastic errors, ec fixed and fitted; for each, the fraction of ensembles whose
 // true rho, nu, ec lie within 1 and 2 reported errors, and the mean pull
 // (estimate - truth) / error, which shows a bias.
-// Usage: coverage [--seeds N] [--method hh|quadratic|bayes] [--normalize none|mesh]
+// Usage: coverage [--seeds N] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh]
 //                 [--quick]   (table on standard output)
 #include <chrono>
 #include <cmath>
@@ -60,20 +60,22 @@ SyntheticFamily family(const Config& c)
 int main(int argc, char** argv)
 {
     int seeds = 20;
-    std::string method = "hh", normalize = "mesh";
+    std::string method = "hh", normalize = "mesh", only;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
         if (arg == "--seeds" && a + 1 < argc) seeds = std::atoi(argv[++a]);
         else if (arg == "--method" && a + 1 < argc) method = argv[++a];
         else if (arg == "--normalize" && a + 1 < argc) normalize = argv[++a];
         else if (arg == "--quick") seeds = 5;
+        else if (arg == "--only" && a + 1 < argc) only = argv[++a];
         else {
-            std::fprintf(stderr, "usage: coverage [--seeds N] [--method hh|quadratic|bayes] [--normalize none|mesh] [--quick]\n");
+            std::fprintf(stderr, "usage: coverage [--seeds N] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh] [--quick]\n");
             return 2;
         }
     }
     std::vector<Config> configs;
     for (bool fit_ec : {false, true})
+        if (only.empty() || only == (fit_ec ? "fitted" : "fixed"))
         for (bool hetero : {false, true})
             for (double noise : {0.01, 0.03, 0.1}) configs.push_back({noise, hetero, fit_ec});
 
@@ -95,6 +97,7 @@ int main(int argc, char** argv)
                 FitSettings s;
                 s.fit_ec = c.fit_ec;
                 s.ec = ec0;
+                s.profile_errors = method == "hh-profile";
                 if (method == "bayes") {
                     BayesSettings b;
                     b.fit = s;
@@ -144,6 +147,7 @@ int main(int argc, char** argv)
     }
     for (int f = 0; f < 2; ++f) {
         const Tally& t = total[f];
+        if (t.n == 0) continue;
         std::printf("all all %s %d %d", f ? "fitted" : "fixed", t.n, t.failed);
         for (int d = 0; d < 3; ++d) {
             if (d == 2 && !f) std::printf(" - - -");

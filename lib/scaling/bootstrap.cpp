@@ -110,8 +110,18 @@ BootstrapResult bootstrap_collapse(const SampleTable& s, const Preparation& how,
         try {
             Prepared prep = prepare_curves(curves_from_samples(s, drawn), how);
             CollapseProblem problem(prep.fit, options);
+            // A full refit (grid, then local refinement), and a local one from the data's
+            // optimum: the better of the two. A local refit alone stays in the data's basin
+            // and understates the spread where the quality has several minima.
+            FitSettings full = settings;
+            full.errors = false;
             Quality q;
             CollapseParams p = refine_collapse(problem, settings, best, &q);
+            try {
+                const FitResult r = fit_collapse(problem, full);
+                if (!q.ok || r.q.S < q.S) p = r.p, q = r.q;
+            } catch (const Failure&) { // no grid point overlaps: keep the local refit
+            }
             if (!q.ok) throw Failure("no overlap");
             fits.push_back(p);
         } catch (const InputError&) { // e.g. every drawn sample identical at some level: no error bar

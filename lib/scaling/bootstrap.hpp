@@ -47,7 +47,8 @@ struct BootstrapResult {
 };
 
 /// n replicates: draw as many samples as there are, with replacement (seeded), prepare
-/// the curves as the data were, and refine the collapse from the data's optimum. Throws
+/// the curves as the data were, and refit the collapse: the better of a full fit (grid
+/// and local refinement) and a local refinement from the data's optimum. Throws
 /// Failure when fewer than half the replicates (or fewer than 10) can be fitted.
 BootstrapResult bootstrap_collapse(const SampleTable& s, const Preparation& how, const CollapseOptions& options,
                                    const FitSettings& settings, const CollapseParams& best, int n,

@@ -20,6 +20,11 @@ constexpr double rejected = 1e30;
 /// sum compares every pair of overlapping points twice (each against the other's curve),
 /// so N S counts the information in the data about twice.
 constexpr double curvature_calibration = 2;
+/// With ec fitted the curvature errors cover the truth too rarely (make bench-coverage:
+/// 50-60 % within one error for rho, nu, ec over 120 planted ensembles, the (nu, ec)
+/// valley being curved and noise pulling ec towards the data): they are widened by
+/// this factor, measured on that benchmark (bench/results/coverage.txt).
+constexpr double fitted_ec_widening = 1.5;
 } // namespace
 
 CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) : m_options(options)
@@ -297,7 +302,7 @@ FitResult fit_collapse(const CollapseProblem& problem, FitSettings s)
             best.at_bound.append(names[d]);
         }
     }
-    curvature_errors(problem, s, best);
+    if (s.errors) curvature_errors(problem, s, best);
     return best;
 }
 
@@ -463,7 +468,7 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
     } else {
         solved = false;
     }
-    fit.hessian = solved;
+    fit.hessian = solved && !s.profile_errors;
     std::vector<double> err(dim);
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian)
@@ -493,6 +498,8 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
         if (!fit.unconstrained.empty()) fit.unconstrained += ' ';
         fit.unconstrained += names[d];
     }
+    if (s.fit_ec)
+        for (auto& e : err) e *= fitted_ec_widening;
     fit.err = {err[0], err[1], s.fit_ec ? err[2] : 0.0};
     widen_unconstrained(fit, s);
 }
