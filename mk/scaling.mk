@@ -10,10 +10,14 @@ bench-scaling: tools
 	@BIN=$(BIN) bash data_samples/scaling/bench.sh
 # Coverage of the collapse errors on planted families (issue 13; bench/coverage.cpp):
 # 12 settings (noise 1, 3, 10 %; homo- and heteroscedastic errors; ec fixed and
-# fitted) x COVERAGE_SEEDS ensembles, for each method, into bench/results/coverage.txt.
+# fitted) x COVERAGE_SEEDS ensembles for Houdayer-Hartmann (240 ensembles, about 4 CPU
+# minutes) and x COVERAGE_BAYES_SEEDS for the slower Bayesian method (120, about 4 more),
+# into bench/results/coverage.txt.
 .PHONY: bench-coverage
 COVERAGE_SEEDS ?= 20
+COVERAGE_BAYES_SEEDS ?= 10
 bench-coverage: $(B)/bench/coverage
-	{ for m in hh bayes; do $(B)/bench/coverage --seeds $(COVERAGE_SEEDS) --method $$m; echo; done; } > bench/results/coverage.txt.tmp
+	{ $(B)/bench/coverage --seeds $(COVERAGE_SEEDS) --method hh; echo; \
+	  $(B)/bench/coverage --seeds $(COVERAGE_BAYES_SEEDS) --method bayes; echo; } > bench/results/coverage.txt.tmp
 	mv bench/results/coverage.txt.tmp bench/results/coverage.txt
 	cat bench/results/coverage.txt
