@@ -58,7 +58,7 @@ keys="eps_cv eps_peak rho_v nu_v rho_s nu_s eps_cs"
         for c in out/acc-"$ref"/run/s*/curve.txt; do
             d=${c#out/acc-"$ref"/}
             for t in "$ref" "$s"; do
-                awk -v de=5e-5 -v smooth=1e-3 -v mean=/dev/null -f pipelines/ensemble_curve.awk "out/acc-$t/$d" |
+                "${BIN:-bin}/gran-curve" --bin 5e-5 --smooth 1e-3 "out/acc-$t/$d" |
                     awk '$1 == "eps_cv" { cv = $2 } $1 == "eps_peak" { pk = $2 } END { printf "%s %s ", cv, pk }'
             done
             echo

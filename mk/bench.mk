@@ -28,4 +28,4 @@ bench-quick: bench-io bench-accuracy-quick bench-stability-quick
 .PHONY: bench-accuracy-exponents
 ACC_SETTINGS ?= verlet-0.3 verlet-0.4 gear-0.15 gear-0.099
 bench-accuracy-exponents: tools
-	bash bench/accuracy_exponents.sh bench/results/accuracy-exponents.txt gear-0.1 $(ACC_SETTINGS)
+	BIN=$(BIN) bash bench/accuracy_exponents.sh bench/results/accuracy-exponents.txt gear-0.1 $(ACC_SETTINGS)
