@@ -6,6 +6,7 @@
 #include "io/output.hpp"
 #include "strain/displacement.hpp"
 #include "strain/gradient.hpp"
+#include "strain/rattlers.hpp"
 
 int main(int argc, char** argv)
 {
@@ -17,12 +18,17 @@ int main(int argc, char** argv)
         "each triangle's displacement gradient (that of the linear interpolant); a periodic\n"
         "image at r + h1*n is displaced by u + (h2 - h1)*n, so boundary triangles carry the\n"
         "cell's deformation.");
-    std::string input = "-", second, output;
+    std::string input = "-", second, output, rattlers = "keep";
     bool vertices = false;
-    int threads = 0;
+    int threads = 0, min_contacts = 2;
     tool.output_option(output);
     tool.threads_option(threads);
     tool.flag("vertices", vertices, "add the columns x1 y1 x2 y2 x3 y3 (vertex positions, for maps)");
+    tool.option("rattlers", rattlers, "CHOICE",
+                "keep, drop-triangles (leave out triangles with a rattler vertex) or drop-grains\n"
+                "(triangulate without the rattlers)");
+    tool.option("rattler-min-contacts", min_contacts, "K",
+                "a grain with fewer than K contacts among the non-rattlers is a rattler");
     tool.positional("displacements", input);
     tool.positional("b", second);
     tool.epilog(
@@ -34,11 +40,19 @@ int main(int argc, char** argv)
         "Degenerate triangles (|2*area| <= 1e-12 * longest edge^2) get area |2*area|/2 and the\n"
         "least-squares gradient along their longest edge: never NaN. Points closer than\n"
         "2^-42 of the cell are refused (exit 1). --threads 0 (the default): one per core, for\n"
-        "parsing and formatting the tables.");
+        "parsing and formatting the tables.\n"
+        "Rattlers (--rattlers drop-*): from the t1 positions and radii, contacts are the pairs\n"
+        "with overlap r_i + r_j - |r_ij| > 0 (periodic); grains with fewer than K contacts are\n"
+        "removed repeatedly until none is left below K. Metadata: # rattlers FRACTION COUNT N,\n"
+        "# rattler_choice, # rattler_min_contacts; a one-line note on standard error unless -q.\n"
+        "keep (the default) looks for no rattler and writes exactly the full table.");
     tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
     tool.example("gran-grad a.dump b.dump -o triangles.txt");
+    tool.example("gran-grad --rattlers drop-triangles a.gran b.gran | gran-cg");
     return tool.run(argc, argv, [&] {
         gran::cli::require_non_negative("threads", threads);
+        const auto choice = gran::strain::parse_rattler_choice(rattlers);
+        if (min_contacts < 1) throw gran::UsageError("--rattler-min-contacts must be at least 1");
         gran::strain::DisplacementField d;
         if (second.empty()) {
             d = gran::strain::read_displacements(input, threads);
@@ -48,7 +62,11 @@ int main(int argc, char** argv)
             auto b = gran::io::read_configuration(second);
             d = gran::strain::displacements(a, b, input, second);
         }
-        auto field = gran::strain::triangulate_gradients(d, vertices);
+        if (choice != gran::strain::RattlerChoice::keep && !d.has_radius)
+            throw gran::InputError(input, 0, "no column r: the rattlers' contacts need the grain radii");
+        gran::strain::RattlerReport rep;
+        auto field = gran::strain::triangulate_gradients(d, choice, min_contacts, vertices, &rep);
+        if (choice != gran::strain::RattlerChoice::keep) tool.message(gran::strain::describe(rep, choice, min_contacts));
         gran::io::Output out(output);
         gran::strain::write_triangles(out.stream(), field, threads);
         out.commit();

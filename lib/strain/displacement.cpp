@@ -174,6 +174,7 @@ DisplacementField displacements_from_table(const io::Table& t)
     const std::size_t n = t.rows();
     if (n == 0) throw InputError(t.source, 0, "no grains");
     d.resize(n);
+    d.has_radius = cr.has_value();
     const double lx = d.box.lx(), ly = d.box.ly();
     const double dlx = d.box2.lx() - lx, dly = d.box2.ly() - ly;
     for (std::size_t k = 0; k < n; ++k) {

@@ -20,6 +20,7 @@ struct DisplacementField {
     Box box2;  ///< the cell at t2 (`# cell2`, `# origin2`)
     std::vector<std::int64_t> id;
     std::vector<double> x, y, u, v, r;
+    bool has_radius = true;  ///< false when a table without the r column was read (r = 0)
 
     std::size_t size() const { return id.size(); }
     void resize(std::size_t n);

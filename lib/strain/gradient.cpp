@@ -168,6 +168,13 @@ void write_triangles(std::ostream& out, const TriangleField& f, int threads)
     w.meta("cell2", std::vector<double>{f.box2.lx(), f.box2.ly()});
     w.meta("origin", std::vector<double>{f.box.xlo, f.box.ylo});
     w.meta("origin2", std::vector<double>{f.box2.xlo, f.box2.ylo});
+    if (f.rattlers) {
+        const auto& n = *f.rattlers;
+        const double fraction = n.grains ? double(n.count) / double(n.grains) : 0.0;
+        w.meta("rattlers", std::vector<double>{fraction, double(n.count), double(n.grains)});
+        w.meta("rattler_choice", n.choice);
+        w.meta("rattler_min_contacts", std::vector<double>{double(n.min_contacts)});
+    }
     w.finish();
     const bool ids = f.i.size() == f.size();
     io::write_rows_parallel(out, cols, f.size(), [&](std::size_t t, double* row) {

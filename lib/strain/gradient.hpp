@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -49,6 +50,15 @@ struct TriangleField {
     std::vector<Gradient> grad;
     bool has_vertices = false;
     std::vector<double> vertices;  ///< 6 per triangle when has_vertices
+    /// Set when rattlers were found (gran-grad --rattlers drop-*), written as the
+    /// metadata '# rattlers FRACTION COUNT GRAINS', '# rattler_choice NAME' and
+    /// '# rattler_min_contacts K'. Not read back.
+    struct RattlerNote {
+        std::string choice;
+        int min_contacts = 0;
+        std::size_t count = 0, grains = 0;
+    };
+    std::optional<RattlerNote> rattlers;
 
     std::size_t size() const { return area.size(); }
 };
