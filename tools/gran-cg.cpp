@@ -18,11 +18,13 @@ int main(int argc, char** argv)
         "invariant (printed sources show a minus sign in the second square: that is rotation).");
     std::string input = "-", output, fields_text = "div,shear", map_file;
     std::optional<std::uint64_t> shuffle_seed, levels, map_level;
-    int threads = 0;
+    int threads = 0, shuffles = 1;
     tool.output_option(output);
     tool.threads_option(threads);
     tool.option("fields", fields_text, "LIST", "compute only these invariants: div, shear or both");
     tool.option("shuffle", shuffle_seed, "SEED", "null test: shuffle the gradients among the triangles first");
+    tool.option("shuffles", shuffles, "N",
+                "with --shuffle: the mean over N shuffles, seeds SEED .. SEED+N-1 (the triangles read once)");
     tool.option("levels", levels, "N", "levels 0 .. N-1 (default: down to about one triangle per cell, 4^k <= triangles)");
     tool.option("map-level", map_level, "K", "level of the per-cell map written with --map");
     tool.option("map", map_file, "FILE", "write the per-cell map of --map-level to FILE (- for standard output)");
@@ -41,6 +43,8 @@ int main(int argc, char** argv)
         const auto fields = gran::strain::parse_fields(fields_text);
         if (!map_file.empty() && !map_level) throw gran::UsageError("--map needs --map-level K");
         if (map_file.empty() && map_level) throw gran::UsageError("--map-level needs --map FILE");
+        if (shuffles < 1) throw gran::UsageError("--shuffles must be at least 1");
+        if (shuffles > 1 && !shuffle_seed) throw gran::UsageError("--shuffles needs --shuffle SEED");
         if (map_file == "-" && (output.empty() || output == "-"))
             throw gran::UsageError("--map - needs -o FILE for the scale table");
         const int limit = gran::strain::max_level_limit;
@@ -49,9 +53,10 @@ int main(int argc, char** argv)
         if (map_level && *map_level > std::uint64_t(limit))
             throw gran::UsageError("--map-level must be between 0 and " + std::to_string(limit));
         auto tris = gran::strain::read_triangles(input, threads);
-        if (shuffle_seed) gran::strain::shuffle_gradients(tris, *shuffle_seed);
         const int deepest = levels ? int(*levels) - 1 : gran::strain::default_max_level(tris.size());
-        auto rows = gran::strain::coarse_grain(tris, fields, deepest);
+        auto rows = shuffle_seed ? gran::strain::coarse_grain_shuffled(tris, fields, deepest, *shuffle_seed, shuffles)
+                                 : gran::strain::coarse_grain(tris, fields, deepest);
+        if (shuffle_seed) gran::strain::shuffle_gradients(tris, *shuffle_seed);  // the map shows the first shuffle
         std::optional<gran::io::Output> map_out;
         if (!map_file.empty()) {
             map_out.emplace(map_file);
@@ -59,7 +64,8 @@ int main(int argc, char** argv)
                                          fields, tris.box, int(*map_level));
         }
         gran::io::Output out(output);
-        gran::strain::write_scale_table(out.stream(), rows, fields, tris.box, shuffle_seed ? &*shuffle_seed : nullptr);
+        gran::strain::write_scale_table(out.stream(), rows, fields, tris.box, shuffle_seed ? &*shuffle_seed : nullptr,
+                                        shuffles);
         if (map_out) map_out->commit();
         out.commit();
     });

@@ -188,8 +188,34 @@ void shuffle_gradients(TriangleField& f, std::uint64_t seed)
     rng.shuffle(f.grad);
 }
 
+std::vector<ScaleRow> coarse_grain_shuffled(const TriangleField& f, const FieldSet& fields, int max_level,
+                                            std::uint64_t seed, int count)
+{
+    if (count < 1) throw UsageError("the number of shuffles must be at least 1");
+    std::vector<ScaleRow> mean;
+    TriangleField g = f;
+    for (int k = 0; k < count; ++k) {
+        g.grad = f.grad;
+        shuffle_gradients(g, seed + static_cast<std::uint64_t>(k));
+        auto rows = coarse_grain(g, fields, max_level);
+        if (k == 0) {
+            mean = rows;
+            continue;
+        }
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            mean[r].div += rows[r].div;
+            mean[r].shear += rows[r].shear;
+        }
+    }
+    for (auto& r : mean) {
+        r.div /= count;
+        r.shear /= count;
+    }
+    return mean;
+}
+
 void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
-                       const Box& box, const std::uint64_t* shuffle_seed)
+                       const Box& box, const std::uint64_t* shuffle_seed, int shuffles)
 {
     std::vector<std::string> cols{"level", "W", "L", "ncells"};
     if (fields.div) cols.emplace_back("div");
@@ -198,6 +224,7 @@ void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, con
     w.meta("cell", std::vector<double>{box.lx(), box.ly()});
     w.meta("origin", std::vector<double>{box.xlo, box.ylo});
     if (shuffle_seed) w.meta("shuffle", std::to_string(*shuffle_seed));
+    if (shuffle_seed && shuffles > 1) w.meta("shuffles", std::to_string(shuffles));
     for (const auto& r : rows) {
         std::vector<double> v{static_cast<double>(r.level), r.W, r.L, static_cast<double>(r.ncells)};
         if (fields.div) v.push_back(r.div);

@@ -51,10 +51,18 @@ std::vector<CellValue> cell_map(const TriangleField& f, const FieldSet& fields, 
 /// Null test: permute the gradients randomly among the triangles (same geometry).
 void shuffle_gradients(TriangleField& f, std::uint64_t seed);
 
+/// The null test with several shuffles: the scale table of each of count shuffles
+/// (seeds seed, seed + 1, ..., each from f's own order), div and shear averaged over
+/// them (the geometry, hence W, L and ncells, is the same). count 1 is exactly
+/// coarse_grain after shuffle_gradients(seed).
+std::vector<ScaleRow> coarse_grain_shuffled(const TriangleField& f, const FieldSet& fields, int max_level,
+                                            std::uint64_t seed, int count);
+
 /// `level W L ncells div shear` (a column only for each requested field), with
-/// `# cell`, `# origin` and, for the null test, `# shuffle SEED`.
+/// `# cell`, `# origin` and, for the null test, `# shuffle SEED` (and `# shuffles N`
+/// when N > 1).
 void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
-                       const Box& box, const std::uint64_t* shuffle_seed = nullptr);
+                       const Box& box, const std::uint64_t* shuffle_seed = nullptr, int shuffles = 1);
 /// `cx cy L div absdiv shear` (div and absdiv only with div, shear only with shear),
 /// with `# level K` and `# cellsize Wx Wy`.
 void write_cell_map(std::ostream& out, const std::vector<CellValue>& cells, const FieldSet& fields,

@@ -156,3 +156,43 @@ TEST_CASE("the null-test shuffle permutes the gradients reproducibly", "[strain]
     REQUIRE(r1[0].div == Approx(r0[0].div));
     REQUIRE(r1[3].div != Approx(r0[3].div));
 }
+
+TEST_CASE("several shuffles: the mean of the single-shuffle tables, and one is the plain shuffle",
+          "[strain][coarse]")
+{
+    strain::TriangleField f;
+    f.box = {0, 2, 0, 1};
+    for (int t = 0; t < 64; ++t) {
+        f.cx.push_back((t % 8 + 0.5) / 4);
+        f.cy.push_back((t / 8 + 0.5) / 8);
+        f.area.push_back(0.01 * (1 + t % 3));
+        f.grad.push_back({std::sin(t), 0.1 * t, -0.2, std::cos(3.0 * t)});
+    }
+    auto one = f;
+    strain::shuffle_gradients(one, 41);
+    const auto plain = strain::coarse_grain(one, {}, 3);
+    const auto single = strain::coarse_grain_shuffled(f, {}, 3, 41, 1);
+    REQUIRE(single.size() == plain.size());
+    for (std::size_t r = 0; r < plain.size(); ++r) {
+        CHECK(single[r].div == plain[r].div);
+        CHECK(single[r].shear == plain[r].shear);
+    }
+    const auto three = strain::coarse_grain_shuffled(f, {}, 3, 41, 3);
+    for (std::size_t r = 0; r < plain.size(); ++r) {
+        double div = 0, shear = 0;
+        for (std::uint64_t s = 41; s < 44; ++s) {
+            auto g = f;
+            strain::shuffle_gradients(g, s);
+            const auto rows = strain::coarse_grain(g, {}, 3);
+            div += rows[r].div / 3;
+            shear += rows[r].shear / 3;
+            CHECK(rows[r].L == three[r].L);
+        }
+        CHECK(three[r].div == Approx(div).epsilon(1e-14));
+        CHECK(three[r].shear == Approx(shear).epsilon(1e-14));
+    }
+    std::ostringstream out;
+    const std::uint64_t seed = 41;
+    strain::write_scale_table(out, three, {}, f.box, &seed, 3);
+    CHECK(out.str().find("# shuffle 41\n# shuffles 3\n") != std::string::npos);
+}
