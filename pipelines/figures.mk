@@ -36,6 +36,11 @@ PIPE_FIG ?= figures/$(SCALE)
 #   P_BIG_MAP_LEVEL      level of the large sample's maps (fig2)
 #   P_FIG3_EPS P_FIG3_W  fig3's window on the shipped 2 500-grain sample
 #   P_THREADS            threads per DEM job (make -j runs jobs side by side)
+#   P_RATTLERS           the rattler choice of every triangle table (gran-grad --rattlers:
+#                        keep, drop-triangles, drop-grains) and P_RATTLER_MIN its
+#                        --rattler-min-contacts; both recorded in $(P_O)/rattlers.txt, on
+#                        which every triangle table depends, so choices never mix
+#   P_NSHUFFLES          shuffles per window of the null test (gran-cg --shuffles)
 ifneq ($(filter $(SCALE),paper paper1),)
 P_I := 5e-5
 P_EPS := 0.025
@@ -101,6 +106,12 @@ P_FIG7_WINDOWS ?= 5e-6 1.7e-5 5.7e-5 2e-4 6.8e-4 2.4e-3
 P_FIG3_EPS ?= 5e-3
 P_FIG3_W ?= 1e-3
 P_SHUFFLE_SEED ?= 77
+P_NSHUFFLES ?= 8
+P_RATTLERS ?= keep
+P_RATTLER_MIN ?= 2
+ifneq ($(filter-out keep drop-triangles drop-grains,$(P_RATTLERS)),)
+$(error P_RATTLERS must be keep, drop-triangles or drop-grains (got '$(P_RATTLERS)'))
+endif
 P_FIG3_SAMPLE := data_samples/pipe/fig3-2500.gran
 
 P_O := $(PIPE_OUT)
@@ -168,17 +179,32 @@ $(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_O)/samples/%.info))
 	awk '$$1 == "diameter_max" && $$2 > m { m = $$2 } END { print m }' $(P_IN) > $@.tmp && mv $@.tmp $@
 
 # --- pass 2: windows ---------------------------------------------------------
+# The rattler choice: a file rewritten (here, when make reads this) only when the
+# choice changes, so changing it recomputes every triangle table and what follows.
+# Created for the first time with the default (keep 2), it gets an old time stamp:
+# tables made before the choice existed were made with keep.
+P_RATTLER_FILE := $(P_O)/rattlers.txt
+P_RATTLER_TEXT := $(P_RATTLERS) $(P_RATTLER_MIN)
+$(if $(wildcard $(P_O)),$(shell { echo '$(P_RATTLER_TEXT)' | cmp -s - $(P_RATTLER_FILE) 2>/dev/null; } || \
+    { [ ! -e $(P_RATTLER_FILE) ] && [ '$(P_RATTLER_TEXT)' = 'keep 2' ] && echo 'keep 2' > $(P_RATTLER_FILE) && touch -d @0 $(P_RATTLER_FILE); } || \
+    echo '$(P_RATTLER_TEXT)' > $(P_RATTLER_FILE)))
+$(P_RATTLER_FILE):
+	@mkdir -p $(@D)
+	echo '$(P_RATTLER_TEXT)' > $@
+	$(if $(filter keep,$(P_RATTLERS)),$(if $(filter 2,$(P_RATTLER_MIN)),touch -d @0 $@))
+P_GRAD_OPTS := --rattlers $(P_RATTLERS) --rattler-min-contacts $(P_RATTLER_MIN)
 # $(call p_window,SAMPLE,STAGE,W): the triangle table of one window, then its
 # coarse-grained table, its null-test table, and a map at level $4 (MAP-kK.txt).
 define p_window
-$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
-	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_O)/samples/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) $(P_DEM)
+$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) $(P_RATTLER_FILE) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
+	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_O)/samples/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) \
+	    "$(P_GRAD_OPTS)" $(P_DEM)
 $(P_O)/cg/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) $$< -o $$@
 $(P_O)/null/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
-	$(BIN)/gran-cg --fields $(call p_fields,$2) --shuffle $(P_SHUFFLE_SEED) $$< -o $$@
+	$(BIN)/gran-cg --fields $(call p_fields,$2) --shuffle $(P_SHUFFLE_SEED) --shuffles $(P_NSHUFFLES) $$< -o $$@
 $(P_O)/map/$1/$2-w$3-k$4.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) --map-level $4 --map $$@ $$< -o $$@.cg
@@ -206,6 +232,22 @@ endef
 $(foreach k,cg null,$(foreach w,$(P_DIV_WINS) $(P_SHEAR_WINS),$(eval $(call p_mean,$k,$w,$(P_SAMPLES)))))
 $(foreach w,$(P_FIG7_WINS),$(eval $(call p_mean,cg,$w,$(P_FIG7_SAMPLES))))
 p_means = $(foreach w,$2,$(P_O)/mean/$1/$w.txt)
+
+# The null test as a number: per small window, measured / reshuffled per level over
+# the samples with a bootstrap error (gran-null), and its summary (FIELD_max_ratio,
+# FIELD_onset_L, lengths in D_max). The critical stages of summary.txt: the
+# divergence stage nearest eps_cv and the shear stage nearest the peak.
+define p_ratio
+$(P_O)/nullratio/$1.txt $(P_O)/nullratio/$1.sum &: $(call p_deps,$(foreach s,$(P_SAMPLES),$(P_O)/cg/$s/$1.txt $(P_O)/null/$s/$1.txt) $(P_O)/stages/$(firstword $(subst -w, ,$1)) $(P_O)/dmax.txt) | $(call P_T,null)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-null $(foreach s,$(P_SAMPLES),$(P_O)/cg/$s/$1.txt) $(foreach s,$(P_SAMPLES),--null $(P_O)/null/$s/$1.txt) \
+	    --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$1))) --length-unit $$$$(cat $(P_O)/dmax.txt) \
+	    --summary $(P_O)/nullratio/$1.sum -o $(P_O)/nullratio/$1.txt
+endef
+$(foreach w,$(P_DIV_WINS) $(P_SHEAR_WINS),$(eval $(call p_ratio,$w)))
+p_ratios = $(foreach w,$1,$(P_O)/nullratio/$w.txt)
+P_NULL_DIV_WIN := d$(firstword $(sort $(P_DIV_DELTAS)))-w$(P_SMALL_W)
+P_NULL_SHEAR_WIN := s$(firstword $(sort $(P_SHEAR_DELTAS)))-w$(P_SMALL_W)
 
 # Every window that does not wait for the shear fit, with its tables and maps, and
 # the curves: one sample through both passes (make SCALE=paper1 pipe-windows).
@@ -242,8 +284,10 @@ $(P_O)/stages-cs.stamp: $(call p_deps,$(P_O)/shear/collapse.txt)
 	touch $@
 $(P_O)/stages/cs: | $(P_O)/stages-cs.stamp
 	bash pipelines/stage_cs.sh $(P_O)/stages $(P_O)/shear/collapse.txt
-$(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$(P_BIG_W)-k$(call p_band_level,$s).txt)) pipelines/band.awk
-	for f in $(filter %.txt,$(P_IN)); do awk -v level=$(call p_band_level,$(firstword $(P_FIG7_SAMPLES))) -f pipelines/band.awk $$f; done > $@.tmp && mv $@.tmp $@
+# The band of each sample's large-window shear map at eps_cs (gran-band: direction,
+# existence test, FWHM and the map's resolution), one block per map.
+$(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$(P_BIG_W)-k$(call p_band_level,$s).txt)) | $(call P_T,band)
+	for f in $(P_IN); do $(BIN)/gran-band $$f; done > $@.tmp && mv $@.tmp $@
 
 # --- figures -----------------------------------------------------------------
 # Every figure: figures/SCALE/figN.png and a vector copy figN.pdf, from gnuplot.
@@ -271,8 +315,8 @@ $(P_O)/fig3/disp.txt: $(call p_deps,$(P_FIG3_SAMPLE)) | $(call P_T,biaxial diff)
 	$(BIN)/gran-diff $(P_O)/fig3/snap/$$(awk '$$NF == "a" { print $$1 }' $(P_O)/fig3/snap/index.txt) \
 	    $(P_O)/fig3/snap/$$(awk '$$NF == "b" { print $$1 }' $(P_O)/fig3/snap/index.txt) -o $@
 	rm -rf $(P_O)/fig3/snap
-$(P_O)/fig3/cg.txt: $(call p_deps,$(P_O)/fig3/disp.txt) | $(call P_T,grad cg)
-	$(BIN)/gran-grad $< | $(BIN)/gran-cg - -o $@
+$(P_O)/fig3/cg.txt: $(call p_deps,$(P_O)/fig3/disp.txt) $(P_RATTLER_FILE) | $(call P_T,grad cg)
+	$(BIN)/gran-grad $< $(P_GRAD_OPTS) -q | $(BIN)/gran-cg - -o $@
 $(P_F)/fig3.png $(P_F)/fig3.pdf &: $(call p_deps,$(P_O)/fig3/disp.txt $(P_O)/fig3/cg.txt) pipelines/fig3.gp pipelines/common.gp
 	bash $(P_GP) fig3 $(P_O) $(P_F)
 
@@ -293,12 +337,14 @@ P_FIG7_IN := $(call p_means,cg,$(P_FIG7_WINS)) $(P_O)/dmax.txt
 $(P_F)/fig7.png $(P_F)/fig7.pdf &: $(call p_deps,$(P_FIG7_IN)) pipelines/fig7.gp pipelines/common.gp pipelines/norm.awk
 	bash $(P_GP) fig7 $(P_O) $(P_F) "$(P_FIG7_WINDOWS)" $(P_FIG7_IN)
 
-P_NULL_IN := $(P_DIV_MEANS) $(call p_means,null,$(P_DIV_WINS)) $(P_SHEAR_MEANS) $(call p_means,null,$(P_SHEAR_WINS)) $(P_O)/dmax.txt
+P_NULL_IN := $(P_DIV_MEANS) $(call p_means,null,$(P_DIV_WINS)) $(P_SHEAR_MEANS) $(call p_means,null,$(P_SHEAR_WINS)) $(P_O)/dmax.txt \
+    $(call p_ratios,$(P_DIV_WINS) $(P_SHEAR_WINS))
 $(P_F)/fig-null.png $(P_F)/fig-null.pdf &: $(call p_deps,$(P_NULL_IN)) pipelines/fig-null.gp pipelines/common.gp pipelines/norm.awk
 	bash $(P_GP) fig-null $(P_O) $(P_F) "$(P_DIV_STAGES)" "$(P_SHEAR_STAGES)" $(P_SMALL_W)
 
 P_SUMMARY_IN := $(P_O)/curves/peaks.txt $(P_O)/div/collapse.txt $(P_O)/shear/collapse.txt \
-    $(P_O)/shear/saturation.txt $(P_O)/band.txt $(P_O)/dmax.txt
+    $(P_O)/shear/saturation.txt $(P_O)/band.txt $(P_O)/dmax.txt \
+    $(P_O)/nullratio/$(P_NULL_DIV_WIN).sum $(P_O)/nullratio/$(P_NULL_SHEAR_WIN).sum $(P_RATTLER_FILE)
 $(P_F)/summary.txt: $(call p_deps,$(P_SUMMARY_IN)) pipelines/summary.sh
 	@mkdir -p $(@D)
 	bash pipelines/summary.sh $(P_SUMMARY_IN) > $@.tmp && mv $@.tmp $@

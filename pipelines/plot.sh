@@ -133,7 +133,15 @@ fig-null) # DIV_STAGES SHEAR_STAGES W
         awk -v y=div -v lunit="$(dmax)" -f "$here/norm.awk" $(for s in $div_stages; do echo "$out/mean/$kind/$s-w$win.txt"; done) > "$dat/div-$kind.dat"
         awk -v y=shear -v lunit="$(dmax)" -f "$here/norm.awk" $(for s in $shear_stages; do echo "$out/mean/$kind/$s-w$win.txt"; done) > "$dat/shear-$kind.dat"
     done
-    gp fig-null.gp "ndiv=$(echo $div_stages | wc -w); nshear=$(echo $shear_stages | wc -w); w=12; h=5"
+    # measured / reshuffled per level (gran-null), one block per stage: L/D_max R err.
+    for f in div shear; do
+        stages=$div_stages; [ $f = shear ] && stages=$shear_stages
+        for s in $stages; do
+            col "$out/nullratio/$s-w$win.txt" L ${f}_ratio ${f}_ratio_err | awk -v d="$(dmax)" '{ print $1 / d, $2, $3 }'
+            printf '\n\n'
+        done > "$dat/$f-ratio.dat"
+    done
+    gp fig-null.gp "ndiv=$(echo $div_stages | wc -w); nshear=$(echo $shear_stages | wc -w); w=12; h=9"
     ;;
 *) echo "plot.sh: unknown figure '$fig'" >&2; exit 2 ;;
 esac

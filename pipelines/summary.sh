@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # figures/SCALE/summary.txt: the key numbers of DESIGN section 8, "key value err",
 # lengths in units of D_max (the largest grain diameter of the ensemble).
-# usage: summary.sh PEAKS DIV_COLLAPSE SHEAR_COLLAPSE SATURATION BAND DMAX
+# usage: summary.sh PEAKS DIV_COLLAPSE SHEAR_COLLAPSE SATURATION BAND DMAX NULL_DIV NULL_SHEAR RATTLERS
+#   (NULL_DIV, NULL_SHEAR: gran-null --summary files of the critical stages; RATTLERS:
+#   the pipeline's rattler choice, recorded as a '# rattlers' line)
 set -euo pipefail
-peaks=$1 div=$2 shear=$3 sat=$4 band=$5 dmax=$6
+peaks=$1 div=$2 shear=$3 sat=$4 band=$5 dmax=$6 nulldiv=$7 nullshear=$8 rattlers=$9
 row() { # row KEY FILE PARAM: value and err of PARAM's line
     awk -v k="$1" -v p="$3" '$1 == p { printf "%s %.6g %.3g\n", k, $2, $3; found = 1 } END { exit !found }' "$2" ||
         { echo "summary.sh: $2: no '$3' row" >&2; exit 1; }
 }
 d=$(cat "$dmax")
+read -r rchoice rmin < "$rattlers"
+echo "# rattlers $rchoice min_contacts $rmin"
 echo "# key value err"
 row eps_cv "$peaks" eps_cv
 row eps_peak "$peaks" eps_peak
@@ -18,12 +22,27 @@ row rho_s "$shear" rho
 row nu_s "$shear" nu
 row eps_cs "$shear" ec
 awk -v d="$d" '$1 == "Lsat" { printf "Lsat_over_Dmax %.6g %.3g\n", $2 / d, $3 / d }' "$sat"
-# Band width: mean over the maps, standard error combined with the profile's bin
-# resolution (bin / sqrt(12)).
-awk -v d="$d" '$1 == "width" { n++; w[n] = $2; s += $2; bin = $8 }
+# Band width (gran-band blocks, one per map, lengths in map units): the mean over
+# the maps that have a band, its standard error combined with the profile's step
+# (bin / sqrt(12)); 'none none' when no map has one. The contract's nine keys end here.
+awk -v d="$d" '$1 == "found" { maps++; f = $2 } $1 == "width" && f { n++; w[n] = $2; s += $2 }
+    $1 == "bin" && f { bin = $2 } $1 == "resolution" { res += $2 } $1 == "below_resolution" && $2 == 1 { below++ }
     END {
-        if (!n) { print "summary.sh: no band width measured" > "/dev/stderr"; exit 1 }
-        m = s / n; v = 0; for (i = 1; i <= n; i++) v += (w[i] - m) ^ 2
-        se2 = n > 1 ? v / (n - 1) / n : 0
-        printf "band_width_over_Dmax %.6g %.3g\n", m / d, sqrt(se2 + bin * bin / 12) / d
+        if (!maps) { print "summary.sh: no band measurement" > "/dev/stderr"; exit 1 }
+        if (!n) print "band_width_over_Dmax none none"
+        else {
+            m = s / n; v = 0; for (i = 1; i <= n; i++) v += (w[i] - m) ^ 2
+            se2 = n > 1 ? v / (n - 1) / n : 0
+            printf "band_width_over_Dmax %.6g %.3g\n", m / d, sqrt(se2 + bin * bin / 12) / d
+        }
+        printf "band_maps %d %d\n", n, maps
+        printf "band_below_resolution %d %d\n", below + 0, n
+        printf "band_resolution_over_Dmax %.6g 0\n", res / maps / d
     }' "$band"
+# The null test at the critical stages (gran-null's summary, lengths already in D_max).
+null_rows() { # FIELD FILE
+    awk -v p="$1" '$1 ~ "^" p "_" { k = $1; sub("_L$", "_L_over_Dmax", k)
+        if ($2 == "none") print "null_" k, "none none"; else printf "null_%s %.6g %.3g\n", k, $2, $3 }' "$2"
+}
+null_rows div "$nulldiv"
+null_rows shear "$nullshear"

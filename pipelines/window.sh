@@ -3,12 +3,13 @@
 # latest kept checkpoint at or below the stage's eps1 (exact resume), take the pair
 # (eps1, eps1 + W), and write the triangle table of its displacement gradients.
 # The snapshots are temporary; only the triangle table is kept.
-# usage: window.sh BIN SAMPLE CKPT_DIR STAGE_FILE W OUT.tri THREADS [DEM OPTION]...
-#   (the DEM options are those of pass 1; they apply when the window starts from
-#   the sample itself, the stage lying before the first checkpoint)
+# usage: window.sh BIN SAMPLE CKPT_DIR STAGE_FILE W OUT.tri THREADS GRAD_OPTIONS [DEM OPTION]...
+#   (GRAD_OPTIONS: one word of gran-grad options, e.g. '--rattlers keep'; the DEM
+#   options are those of pass 1; they apply when the window starts from the sample
+#   itself, the stage lying before the first checkpoint)
 set -euo pipefail
-bin=$1 sample=$2 ckdir=$3 e=$(cat "$4") w=$5 out=$6 threads=$7
-shift 7
+bin=$1 sample=$2 ckdir=$3 e=$(cat "$4") w=$5 out=$6 threads=$7 grad_options=$8
+shift 8
 mkdir -p "$(dirname "$out")"
 tmp=$(mktemp -d "$(dirname "$out")/.window.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -34,5 +35,6 @@ pair=$(awk '/^#/ { if ($2 == "file") for (i = 2; i <= NF; i++) c[$i] = i - 1; ne
     NF { r[$c["role"]] = $c["file"] } END { if (!("a" in r) || !("b" in r)) exit 1; print r["a"], r["b"] }' \
     "$tmp/snap/index.txt") || { echo "window.sh: $tmp/snap/index.txt: no snapshot pair" >&2; exit 1; }
 set -- $pair
-"$bin/gran-diff" "$tmp/snap/$1" "$tmp/snap/$2" | "$bin/gran-grad" - -o "$tmp/tri"
+# shellcheck disable=SC2086 # GRAD_OPTIONS is a list of words
+"$bin/gran-diff" "$tmp/snap/$1" "$tmp/snap/$2" | "$bin/gran-grad" - $grad_options -q -o "$tmp/tri"
 mv "$tmp/tri" "$out"

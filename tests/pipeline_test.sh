@@ -48,15 +48,18 @@ touch -d '2000-01-01' "$tmp/st/d0.5"
 bash "$P/stages.sh" "$tmp/st" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3
 [ "$(stat -c %Y "$tmp/st/d0.5")" = "$(date -d 2000-01-01 +%s)" ] && ok "stages: unchanged values keep their time stamp" || bad "stages: rewrote an unchanged stage"
 # A band along x - y = const (p = 1, q = -1) of Gaussian profile, sigma = 0.03 of
-# the spacing, on a 64 x 64 map of a 40 x 30 cell: FWHM = 2.3548 sigma x spacing.
-awk 'BEGIN { lx = 40; ly = 30; n = 64; print "# cellsize " lx / n " " ly / n; print "# cx cy L div absdiv shear"
+# the spacing, on a 64 x 64 map of a 40 x 30 cell: FWHM = 2.3548 sigma x spacing
+# (gran-band, as the pipeline's band.txt is made).
+awk 'BEGIN { lx = 40; ly = 30; n = 64; print "# cell " lx " " ly; print "# origin 0 0"; print "# level 6"
+    print "# cellsize " lx / n " " ly / n; print "# cx cy L div absdiv shear"
     for (j = 0; j < n; j++) for (i = 0; i < n; i++) { x = (i + .5) * lx / n; y = (j + .5) * ly / n
         s = x / lx - y / ly; s -= int(s); if (s < 0) s += 1; d = s - 0.6
         print x, y, 1, 0, 0, 0.01 + exp(-d * d / (2 * 0.03 ^ 2)) } }' > "$tmp/map.txt"
-w=$(awk -v level=6 -f "$P/band.awk" "$tmp/map.txt")
+"$bin/gran-band" "$tmp/map.txt" > "$tmp/band.txt"
 want=$(awk 'BEGIN { print 2.3548 * 0.03 / sqrt(1 / 1600 + 1 / 900) }')
-set -- $w
-if [ "$4 $6" = "1 -1" ] && near "$2" "$want" 0.1; then ok "band: direction (1,-1), width $2 (expected $want)"; else bad "band: got '$w', expected width $want along (1,-1)"; fi
+got=$(awk '$1 == "found" || $1 == "width" || $1 == "p" || $1 == "q" { printf "%s ", $2 }' "$tmp/band.txt")
+set -- $got
+if [ "$1 $3 $4" = "1 1 -1" ] && near "$2" "$want" 0.1; then ok "band: direction (1,-1), width $2 (expected $want)"; else bad "band: got '$got', expected width $want along (1,-1)"; fi
 # Saturation: L* = 2, 4, 8, 9, 9.2 (errors 0.5): saturated from the fourth stage.
 printf '# eps1 Lstar Lstar_err found\n0.001 2 0.5 1\n0.002 4 0.5 1\n0.003 8 0.5 1\n0.004 9 0.5 1\n0.005 9.2 0.5 1\n0.006 0 0 0\n' > "$tmp/cross.txt"
 awk -f "$P/saturation.awk" "$tmp/cross.txt" > "$tmp/sat.txt"
@@ -83,15 +86,20 @@ for f in fig1 fig2 fig3 fig4 fig5 fig6 fig7 fig-null; do
     for e in png pdf; do [ -s "$tmp/fig/$f.$e" ] || missing="$missing $f.$e"; done
 done
 [ -z "$missing" ] && ok "every figure in PNG and PDF" || bad "missing:$missing"
-keys=$(awk '!/^#/ { print $1 }' "$tmp/fig/summary.txt" | paste -sd' ')
+# The contract's nine keys come first, in order; later keys may be added after them.
+keys=$(awk '!/^#/ { print $1 }' "$tmp/fig/summary.txt" | head -9 | paste -sd' ')
 [ "$keys" = "eps_cv eps_peak rho_v nu_v rho_s nu_s eps_cs Lsat_over_Dmax band_width_over_Dmax" ] &&
     ok "summary keys" || bad "summary keys: $keys"
+for k in band_maps band_resolution_over_Dmax null_div_max_ratio null_div_onset_L_over_Dmax null_shear_max_ratio \
+    null_shear_onset_L_over_Dmax; do
+    grep -q "^$k " "$tmp/fig/summary.txt" || bad "summary: no key $k"
+done
 awk '!/^#/ && NF != 3 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are 'key value err'" || bad "summary rows"
 
 # The numbers against the golden files (relative tolerance: fits are iterative).
 compared="fig/summary.txt out/curves/peaks.txt out/curves/mean.txt out/div/collapse.txt out/shear/collapse.txt
     out/shear/crossover.txt out/mean/cg/d0.5-w5e-6.txt out/mean/cg/s0-w5e-6.txt out/mean/null/d0.5-w5e-6.txt
-    out/mean/cg/cs-w2.4e-3.txt out/fig3/cg.txt out/band.txt"
+    out/mean/cg/cs-w2.4e-3.txt out/fig3/cg.txt out/band.txt out/nullratio/d0.2-w5e-6.txt out/nullratio/s0-w5e-6.sum"
 if [ "$update" = --update ]; then
     for f in $compared; do mkdir -p "$golden/$(dirname "$f")"; cp "$tmp/$f" "$golden/$f"; done
     ok "golden files rewritten in data_samples/pipe/golden-tiny (review with git diff)"
