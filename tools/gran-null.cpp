@@ -15,7 +15,7 @@ int main(int argc, char** argv)
         "error, the standard deviation of R over --bootstrap replicates that draw the samples\n"
         "with replacement. R = 1 within errors: the field is uncorrelated at that scale.\n"
         "--summary writes, per field, the largest R over the coarse-grained levels and the\n"
-        "onset of correlations (the smallest L where |R - 1| > 2 err).");
+        "onset of correlations (the smallest L where R > 1 + 2 err).");
     std::vector<std::string> measured, reshuffled, tag_texts;
     std::string output, summary;
     int replicates = 1000;
@@ -32,7 +32,7 @@ int main(int argc, char** argv)
     tool.epilog("Reads:  level [W] L [ncells] FIELD...   (both kinds of table)\n"
                 "Writes: level [W] L FIELD_ratio FIELD_ratio_err ... n TAG...   (# bootstrap B)\n"
                 "Summary keys: FIELD_max_ratio R err, FIELD_max_ratio_L L 0, FIELD_onset_L L dL\n"
-                "(dL: the distance to the level below; 'none none' when R stays within 2 err of 1).\n"
+                "(dL: the distance to the level below; 'none none' when R never exceeds 1 + 2 err).\n"
                 "One sample: errors 0 and no onset. --length-unit 1 by default.");
     tool.example("gran-null s*/cg.txt --null s1/null.txt --null s2/null.txt --null s3/null.txt -o ratio.txt");
     return tool.run(argc, argv, [&] {

@@ -182,7 +182,7 @@ NullSummary summarise(const NullRatio& r, std::size_t field)
             s.max_ratio_L = r.L[l];
             any = true;
         }
-        if (!s.onset_L && r.n > 1 && std::abs(R - 1) > 2 * e) {
+        if (!s.onset_L && r.n > 1 && R - 1 > 2 * e) {
             s.onset_L = r.L[l];
             // The level below: the next finer cells, or the mesh scale.
             double below = 0;

@@ -42,7 +42,8 @@ void write_null_ratio(std::ostream& out, const NullRatio& r, const std::vector<T
 /// The numbers a summary quotes for one field, over the coarse-grained levels (not
 /// the mesh row, where R = 1 by construction): the largest R and its error, and the
 /// onset of correlations: going up in L from the mesh, the first level whose R
-/// differs from 1 by more than two errors; its L, and as its error the distance to
+/// exceeds 1 by more than two errors (R below 1, the anticorrelation of triangles
+/// that share vertices, is not an onset); its L, and as its error the distance to
 /// the level below (the onset lies between them). No such level, or a single
 /// sample (no error): nullopt.
 struct NullSummary {
@@ -53,7 +54,7 @@ struct NullSummary {
 NullSummary summarise(const NullRatio& r, std::size_t field);
 
 /// "key value err" lines per field: FIELD_max_ratio, FIELD_max_ratio_L, FIELD_onset_L
-/// ('none none' when R stays within two errors of 1); lengths divided by length_unit.
+/// ('none none' when R never exceeds 1 by two errors); lengths divided by length_unit.
 void write_null_summary(std::ostream& out, const NullRatio& r, double length_unit);
 
 } // namespace gran::scaling

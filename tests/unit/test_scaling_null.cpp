@@ -66,7 +66,7 @@ TEST_CASE("the ratio is the ratio of the ensemble sums, with the exact bootstrap
                                                 "shear_ratio_err", "n", "eps1"});
 }
 
-TEST_CASE("the summary finds the largest ratio and where it leaves 1 by two errors", "[scaling][null]")
+TEST_CASE("the summary finds the largest ratio and where it exceeds 1 by two errors", "[scaling][null]")
 {
     NullRatio r;
     r.fields = {"div"};
@@ -96,7 +96,12 @@ TEST_CASE("the summary finds the largest ratio and where it leaves 1 by two erro
     r.err = {{0.0, 0.01, 0.01, 0.01, 0.01}};
     CHECK(*summarise(r, 0).onset_L == 8);
     CHECK(summarise(r, 0).onset_L_err == 7);
-    // A ratio away from 1 in every draw (error 0) is an onset; a single sample has none.
+    // Below 1 (anticorrelated) is no onset.
+    r.ratio = {{1.0, 1.6, 1.5, 1.3, 0.8}};
+    r.err = {{0.0, 0.5, 0.2, 0.1, 0.05}};
+    CHECK(*summarise(r, 0).onset_L == 16);
+    // A ratio above 1 in every draw (error 0) is an onset; a single sample has none.
+    r.ratio = {{1.0, 1.6, 1.5, 1.3, 1.05}};
     r.err = {{0.0, 0.0, 0.0, 0.0, 0.0}};
     CHECK(*summarise(r, 0).onset_L == 8);
     r.n = 1;
