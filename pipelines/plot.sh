@@ -138,11 +138,13 @@ fig-null) # DIV_STAGES SHEAR_STAGES W
         awk -v y=div -v lunit="$(dmax)" -f "$here/norm.awk" $(for s in $div_stages; do echo "$out/mean/$kind/$s-w$win.txt"; done) > "$dat/div-$kind.dat"
         awk -v y=shear -v lunit="$(dmax)" -f "$here/norm.awk" $(for s in $shear_stages; do echo "$out/mean/$kind/$s-w$win.txt"; done) > "$dat/shear-$kind.dat"
     done
-    # measured / reshuffled per level (gran-null), one block per stage: L/D_max R err.
+    # measured / reshuffled per level (gran-null), one block per stage: L/D_max R err,
+    # by increasing L, without the mesh row (R = 1 there by construction).
     for f in div shear; do
         stages=$div_stages; [ $f = shear ] && stages=$shear_stages
         for s in $stages; do
-            col "$out/nullratio/$s-w$win.txt" L ${f}_ratio ${f}_ratio_err | awk -v d="$(dmax)" '{ print $1 / d, $2, $3 }'
+            col "$out/nullratio/$s-w$win.txt" level L ${f}_ratio ${f}_ratio_err |
+                awk -v d="$(dmax)" '$1 >= 0 { print $2 / d, $3, $4 }' | sort -g -k1
             printf '\n\n'
         done > "$dat/$f-ratio.dat"
     done
