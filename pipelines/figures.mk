@@ -64,6 +64,9 @@ P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 # within those of an equally accurate twin run (bench/results/accuracy-exponents.txt).
 P_INTEGRATOR := verlet
 P_DT := 0.3
+# FIRE preparation: 10 times cheaper than damped dynamics (bench/results/prepare.txt);
+# its packings are slightly looser (docs/dem.md), which the study states.
+P_PREP := --method fire
 P_N := 10000
 P_MAP_LEVEL := 5
 P_THREADS := 1
