@@ -49,14 +49,15 @@ LinearFit fit_at(const std::vector<double>& u, const std::vector<double>& v, con
 
 Crossover fit_crossover(const Curve& curve)
 {
-    auto fit = try_fit_crossover(curve);
+    std::string end;
+    auto fit = try_fit_crossover(curve, &end);
     if (!fit)
-        throw Failure("eps1 " + cli::format_number(curve.eps1) +
-                      ": no crossover inside the data (the best break is at an end of the scales allowed)");
+        throw Failure("eps1 " + cli::format_number(curve.eps1) + ": no crossover inside the data (the best break is at the " +
+                      end + " scale allowed)");
     return *fit;
 }
 
-std::optional<Crossover> try_fit_crossover(const Curve& curve)
+std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end)
 {
     const std::string name = "eps1 " + cli::format_number(curve.eps1);
     const std::size_t n = curve.points.size();
@@ -81,7 +82,10 @@ std::optional<Crossover> try_fit_crossover(const Curve& curve)
         if (c < best_chi2) best_chi2 = c, best = i;
     }
     if (!std::isfinite(best_chi2)) throw Failure(name + ": the broken power law cannot be fitted");
-    if (best == 0 || best == M) return std::nullopt; // no crossover inside the data
+    if (best == 0 || best == M) { // no crossover inside the data
+        if (end) *end = best == 0 ? "smallest" : "largest";
+        return std::nullopt;
+    }
     double lo = b_lo + (best - 1) * step, hi = b_lo + (best + 1) * step;
     const double g = (std::sqrt(5.0) - 1) / 2;
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);

@@ -30,7 +30,8 @@ Crossover fit_crossover(const Curve& curve);
 
 /// The same fit, with "no crossover inside the data" as an answer (nullopt) instead of
 /// an error; every other failure (too few points, no range) still throws Failure.
-std::optional<Crossover> try_fit_crossover(const Curve& curve);
+/// end (when given) is set to "smallest" or "largest": where the best break lay.
+std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end = nullptr);
 
 /// One curve's row of the crossover table: a fit, or found = false.
 struct CrossoverRow {
