@@ -196,8 +196,10 @@ std::string state_problem(const System& s, const BiaxialState& b)
     const auto np = static_cast<std::int64_t>(s.pi.size());
     if (o.contacts < 0 || o.contacts > np || o.sliding < 0 || o.sliding > o.contacts)
         return field("obs.contacts/obs.sliding", "is out of range");
-    for (auto [name, v] : {std::pair{"inertial", b.inertial}, {"sigma3", b.sigma3}, {"strain_rate", b.strain_rate}})
+    for (auto [name, v] : {std::pair{"inertial", b.inertial}, {"sigma3", b.sigma3}})
         if (!positive(v)) return field(name, "must be positive and finite (got " + io::to_text(v) + ")");
+    // Only compared with on resume (the schedule itself is cy.de).
+    if (!non_negative(b.strain_rate)) return field("strain_rate", "must be non-negative and finite");
     if (b.rows.size() % 11) return field("rows", "(curve rows) is ragged");
     for (std::size_t k = 0; k < b.rows.size(); ++k)
         if (!finite(b.rows[k])) return field("rows", "(curve rows) is not finite (row " + std::to_string(k / 11 + 1) + ")");
