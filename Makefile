@@ -60,7 +60,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(B)/%.o)
 UNIT := $(B)/unit_tests
 ARCHIVE := $(B)/libgran.a
 
-.PHONY: all tools deps check-deps test unit golden golden-update bad meta test-slow clean
+.PHONY: all tools deps check-deps test unit golden golden-update bad meta interop test-slow clean
 all: tools
 tools: $(TOOLS)
 
@@ -75,6 +75,10 @@ deps:
 
 # CGAL translation units (named *_cgal.cpp) need IEEE rounding-mode awareness.
 $(B)/%_cgal.o: CXXFLAGS_ALL += -frounding-math
+# Eigen's vectorised kernels trip GCC 12's -Wmaybe-uninitialized (false positives inside
+# its AVX-512 intrinsics); silenced in the translation units that use Eigen only.
+EIGEN_UNITS := $(B)/lib/scaling/collapse.o $(B)/lib/scaling/bayes.o
+$(EIGEN_UNITS): CXXFLAGS_ALL += -Wno-maybe-uninitialized
 $(B)/%.o: %.cpp | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS_ALL) $(CXXFLAGS_ALL) -c $< -o $@
@@ -108,7 +112,7 @@ export ASAN_OPTIONS := exitcode=99:detect_leaks=0
 export UBSAN_OPTIONS := exitcode=98:print_stacktrace=1:halt_on_error=1
 
 TEST_THREADS ?= 2
-test: unit golden bad meta pipe-test
+test: unit golden bad meta interop pipe-test
 unit: $(UNIT)
 	OMP_NUM_THREADS=$(TEST_THREADS) $(UNIT) --order decl
 test-slow: $(UNIT)
@@ -119,6 +123,10 @@ bad: tools
 	bash tests/run_cases.sh $(BIN) tests/bad
 meta: tools
 	bash tests/meta_check.sh $(BIN)
+# Other programs reading what the tools write (ASE; the test packages of scripts/deps.sh).
+interop: tools
+	@bash scripts/deps.sh --test
+	bash tests/interop_ase.sh $(BIN)
 # Regenerate the expected outputs of every golden case, then show what changed.
 golden-update: tools
 	bash tests/run_cases.sh --update $(BIN) tests/golden

@@ -36,6 +36,13 @@ PIPE_FIG ?= figures/$(SCALE)
 #   P_BIG_MAP_LEVEL      level of the large sample's maps (fig2)
 #   P_FIG3_EPS P_FIG3_W  fig3's window on the shipped 2 500-grain sample
 #   P_THREADS            threads per DEM job (make -j runs jobs side by side)
+#   P_BOOT P_BOOT_MIN    bootstrap replicates over samples for the errors of eps_cv,
+#                        eps_peak and the exponents, used from P_BOOT_MIN samples on
+#   P_RATTLERS           the rattler choice of every triangle table (gran-grad --rattlers:
+#                        keep, drop-triangles, drop-grains) and P_RATTLER_MIN its
+#                        --rattler-min-contacts; both recorded in $(P_O)/rattlers.txt, on
+#                        which every triangle table depends, so choices never mix
+#   P_NSHUFFLES          shuffles per window of the null test (gran-cg --shuffles)
 #   P_KEEP_UNTIL P_KEEP_EVERY  pass 1 keeps checkpoints every P_KEEP_EVERY up to eps1 =
 #                        P_KEEP_UNTIL (where the stages lie), then every P_CKPT_EVERY:
 #                        a window then re-runs at most P_KEEP_EVERY of strain
@@ -57,6 +64,9 @@ P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 # within those of an equally accurate twin run (bench/results/accuracy-exponents.txt).
 P_INTEGRATOR := verlet
 P_DT := 0.3
+# FIRE preparation: 10 times cheaper than damped dynamics (bench/results/prepare.txt);
+# its packings are slightly looser (docs/dem.md), which the study states.
+P_PREP := --method fire
 P_N := 10000
 P_MAP_LEVEL := 5
 P_THREADS := 1
@@ -88,7 +98,7 @@ P_BIG_MAP_LEVEL := 3
 P_FIG3_EPS := 2e-3
 P_THREADS := 1
 else ifeq ($(SCALE),quick)
-P_NSAMP := 4
+P_NSAMP := 5
 P_N := 1000
 P_I := 1e-4
 P_EPS := 0.02
@@ -141,6 +151,14 @@ P_FIG7_WINDOWS ?= 5e-6 1.7e-5 5.7e-5 2e-4 6.8e-4 2.4e-3
 P_FIG3_EPS ?= 5e-3
 P_FIG3_W ?= 1e-3
 P_SHUFFLE_SEED ?= 77
+P_BOOT ?= 200
+P_BOOT_MIN ?= 5
+P_NSHUFFLES ?= 8
+P_RATTLERS ?= keep
+P_RATTLER_MIN ?= 2
+ifneq ($(filter-out keep drop-triangles drop-grains,$(P_RATTLERS)),)
+$(error P_RATTLERS must be keep, drop-triangles or drop-grains (got '$(P_RATTLERS)'))
+endif
 P_FIG3_SAMPLE := data_samples/pipe/fig3-2500.gran
 
 P_O := $(PIPE_OUT)
@@ -191,12 +209,12 @@ endef
 $(foreach s,$(P_SAMPLES),$(eval $(call p_sample,$s,$(P_N),$(shell echo $$(( $(P_SEED0) + 10#$(s:s%=%) ))))))
 $(if $(P_BIG_N),$(eval $(call p_sample,big,$(P_BIG_N),$(P_BIG_SEED))))
 
-# The ensemble's mean curve and its maxima (eps_cv, eps_peak), then the stages.
-$(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt &: $(call p_deps,$(P_CURVES)) pipelines/ensemble_curve.awk
+# The ensemble's mean curve and its maxima (eps_cv, eps_peak, with errors over
+# samples: the bootstrap from P_BOOT_MIN samples on), then the stages.
+$(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt &: $(call p_deps,$(P_CURVES)) | $(call P_T,curve)
 	@mkdir -p $(@D)
-	awk -v de=$(P_CURVE_EVERY) -v smooth=$(P_SMOOTH) -v mean=$(P_O)/curves/mean.txt.tmp \
-	    -f pipelines/ensemble_curve.awk $(P_CURVES) > $(P_O)/curves/peaks.txt.tmp
-	mv $(P_O)/curves/mean.txt.tmp $(P_O)/curves/mean.txt && mv $(P_O)/curves/peaks.txt.tmp $(P_O)/curves/peaks.txt
+	$(BIN)/gran-curve --bin $(P_CURVE_EVERY) --smooth $(P_SMOOTH) --bootstrap $(P_BOOT) --min-bootstrap $(P_BOOT_MIN) \
+	    --mean $(P_O)/curves/mean.txt -o $(P_O)/curves/peaks.txt $(P_IN)
 P_STAGES_SH = bash pipelines/stages.sh $(P_O)/stages $(P_O)/curves/peaks.txt "$(P_DIV_DELTAS)" "$(P_SHEAR_DELTAS)" $(P_BIG_W)
 $(P_O)/stages.stamp: $(call p_deps,$(P_O)/curves/peaks.txt) pipelines/stages.sh
 	$(P_STAGES_SH)
@@ -208,17 +226,32 @@ $(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.info))
 	awk '$$1 == "diameter_max" && $$2 > m { m = $$2 } END { print m }' $(P_IN) > $@.tmp && mv $@.tmp $@
 
 # --- pass 2: windows ---------------------------------------------------------
+# The rattler choice: a file rewritten (here, when make reads this) only when the
+# choice changes, so changing it recomputes every triangle table and what follows.
+# Created for the first time with the default (keep 2), it gets an old time stamp:
+# tables made before the choice existed were made with keep.
+P_RATTLER_FILE := $(P_O)/rattlers.txt
+P_RATTLER_TEXT := $(P_RATTLERS) $(P_RATTLER_MIN)
+$(if $(wildcard $(P_O)),$(shell { echo '$(P_RATTLER_TEXT)' | cmp -s - $(P_RATTLER_FILE) 2>/dev/null; } || \
+    { [ ! -e $(P_RATTLER_FILE) ] && [ '$(P_RATTLER_TEXT)' = 'keep 2' ] && echo 'keep 2' > $(P_RATTLER_FILE) && touch -d @0 $(P_RATTLER_FILE); } || \
+    echo '$(P_RATTLER_TEXT)' > $(P_RATTLER_FILE)))
+$(P_RATTLER_FILE):
+	@mkdir -p $(@D)
+	echo '$(P_RATTLER_TEXT)' > $@
+	$(if $(filter keep,$(P_RATTLERS)),$(if $(filter 2,$(P_RATTLER_MIN)),touch -d @0 $@))
+P_GRAD_OPTS := --rattlers $(P_RATTLERS) --rattler-min-contacts $(P_RATTLER_MIN)
 # $(call p_window,SAMPLE,STAGE,W): the triangle table of one window, then its
 # coarse-grained table, its null-test table, and a map at level $4 (MAP-kK.txt).
 define p_window
-$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
-	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_SAMPLE_DIR)/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) $(P_DEM)
+$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) $(P_RATTLER_FILE) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
+	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_SAMPLE_DIR)/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) \
+	    "$(P_GRAD_OPTS)" $(P_DEM)
 $(P_O)/cg/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) $$< -o $$@
 $(P_O)/null/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
-	$(BIN)/gran-cg --fields $(call p_fields,$2) --shuffle $(P_SHUFFLE_SEED) $$< -o $$@
+	$(BIN)/gran-cg --fields $(call p_fields,$2) --shuffle $(P_SHUFFLE_SEED) --shuffles $(P_NSHUFFLES) $$< -o $$@
 $(P_O)/map/$1/$2-w$3-k$4.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) --map-level $4 --map $$@ $$< -o $$@.cg
@@ -233,19 +266,36 @@ p_band_level = $(shell echo $$(( $(if $(filter big,$1),$(P_BIG_MAP_LEVEL),$(P_MA
 p_win_words = $(subst /, ,$(subst -w, ,$1))
 $(foreach t,$(P_WIN_SET),$(eval $(call p_window,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t)),$(word 3,$(call p_win_words,$t)),$(call p_level,$(word 1,$(call p_win_words,$t)),$(word 2,$(call p_win_words,$t))-w$(word 3,$(call p_win_words,$t))))))
 
-# Ensemble means of one window over samples, tagged with the stage's eps1.
-# $(call p_mean,KIND,WIN,SAMPLES) with KIND cg or null. A single sample (the
-# 45 000-grain one of fig7, the paper1 scale) has no ensemble error: its table is
-# only reshaped (errors 0), which plots but cannot weight a collapse fit.
+# Ensemble means of one window over samples, tagged with the stage's eps1, and the
+# samples themselves (.samples: the input of the collapse bootstrap, samples numbered
+# in the same order at every stage). $(call p_mean,KIND,WIN,SAMPLES) with KIND cg or
+# null. A single sample (the 45 000-grain one of fig7, the paper1 scale) has no
+# ensemble error: its errors are 0, which plots but cannot weight a collapse fit.
 define p_mean
-$(P_O)/mean/$1/$2.txt: $(call p_deps,$(foreach s,$3,$(P_O)/$1/$s/$2.txt) $(P_O)/stages/$(firstword $(subst -w, ,$2))) | $(call P_T,mean)
+$(P_O)/mean/$1/$2.txt $(P_O)/mean/$1/$2.samples &: $(call p_deps,$(foreach s,$3,$(P_O)/$1/$s/$2.txt) $(P_O)/stages/$(firstword $(subst -w, ,$2))) | $(call P_T,mean)
 	@mkdir -p $$(@D)
-	$(if $(word 2,$3),$(BIN)/gran-mean $(foreach s,$3,$(P_O)/$1/$s/$2.txt) --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) -o $$@,\
-	awk -v tag=eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) -f pipelines/one_mean.awk $(P_O)/$1/$3/$2.txt > $$@.tmp && mv $$@.tmp $$@)
+	$(BIN)/gran-mean $(foreach s,$3,$(P_O)/$1/$s/$2.txt) --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$2))) \
+	    --per-sample $(P_O)/mean/$1/$2.samples -o $(P_O)/mean/$1/$2.txt
 endef
 $(foreach k,cg null,$(foreach w,$(P_DIV_WINS) $(P_SHEAR_WINS),$(eval $(call p_mean,$k,$w,$(P_SAMPLES)))))
 $(foreach w,$(P_FIG7_WINS),$(eval $(call p_mean,cg,$w,$(P_FIG7_SAMPLES))))
 p_means = $(foreach w,$2,$(P_O)/mean/$1/$w.txt)
+
+# The null test as a number: per small window, measured / reshuffled per level over
+# the samples with a bootstrap error (gran-null), and its summary (FIELD_max_ratio,
+# FIELD_onset_L, lengths in D_max). The critical stages of summary.txt: the
+# divergence stage nearest eps_cv and the shear stage nearest the peak.
+define p_ratio
+$(P_O)/nullratio/$1.txt $(P_O)/nullratio/$1.sum &: $(call p_deps,$(foreach s,$(P_SAMPLES),$(P_O)/cg/$s/$1.txt $(P_O)/null/$s/$1.txt) $(P_O)/stages/$(firstword $(subst -w, ,$1)) $(P_O)/dmax.txt) | $(call P_T,null)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-null $(foreach s,$(P_SAMPLES),$(P_O)/cg/$s/$1.txt) $(foreach s,$(P_SAMPLES),--null $(P_O)/null/$s/$1.txt) \
+	    --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$1))) --length-unit $$$$(cat $(P_O)/dmax.txt) \
+	    --summary $(P_O)/nullratio/$1.sum -o $(P_O)/nullratio/$1.txt
+endef
+$(foreach w,$(P_DIV_WINS) $(P_SHEAR_WINS),$(eval $(call p_ratio,$w)))
+p_ratios = $(foreach w,$1,$(P_O)/nullratio/$w.txt)
+P_NULL_DIV_WIN := d$(firstword $(sort $(P_DIV_DELTAS)))-w$(P_SMALL_W)
+P_NULL_SHEAR_WIN := s$(firstword $(sort $(P_SHEAR_DELTAS)))-w$(P_SMALL_W)
 
 # The prepared samples alone (the accuracy benchmark shares them between scales).
 .PHONY: acc-samples
@@ -260,34 +310,38 @@ pipe-windows: $(P_CURVES) $(foreach t,$(P_PASS2),$(P_O)/cg/$t.txt $(P_O)/null/$t
 # --- scaling analysis ----------------------------------------------------------
 P_DIV_MEANS := $(call p_means,cg,$(P_DIV_WINS))
 P_SHEAR_MEANS := $(call p_means,cg,$(P_SHEAR_WINS))
-$(P_O)/div/long.txt: $(call p_deps,$(P_DIV_MEANS))
+# Errors of the fitted exponents: the bootstrap over whole samples (P_BOOT replicates)
+# from P_BOOT_MIN samples on, the curvature rule of gran-collapse below that.
+p_boot = $(if $(filter 1,$(shell test $(P_NSAMP) -ge $(P_BOOT_MIN) && echo 1)),--bootstrap $(P_BOOT) --samples $1)
+$(P_O)/div/long.txt $(P_O)/div/samples.txt &: $(call p_deps,$(P_DIV_MEANS))
 	@mkdir -p $(@D)
-	cat $(P_IN) > $@.tmp && mv $@.tmp $@
-$(P_O)/shear/long.txt: $(call p_deps,$(P_SHEAR_MEANS))
+	cat $(P_IN) > $(P_O)/div/long.txt.tmp && cat $(P_IN:.txt=.samples) > $(P_O)/div/samples.txt
+	mv $(P_O)/div/long.txt.tmp $(P_O)/div/long.txt
+$(P_O)/shear/long.txt $(P_O)/shear/samples.txt &: $(call p_deps,$(P_SHEAR_MEANS))
 	@mkdir -p $(@D)
-	cat $(P_IN) > $@.tmp && mv $@.tmp $@
+	cat $(P_IN) > $(P_O)/shear/long.txt.tmp && cat $(P_IN:.txt=.samples) > $(P_O)/shear/samples.txt
+	mv $(P_O)/shear/long.txt.tmp $(P_O)/shear/long.txt
 $(P_O)/div/collapse.txt $(P_O)/div/collapsed.txt &: $(call p_deps,$(P_O)/div/long.txt $(P_O)/stages/cv) | $(call P_T,collapse)
-	$(LAUNCH) $(BIN)/gran-collapse $< --y div --ec $$(cat $(P_O)/stages/cv) -q \
-	    --collapsed $(P_O)/div/collapsed.txt > $(P_O)/div/collapse.txt.tmp
-	mv $(P_O)/div/collapse.txt.tmp $(P_O)/div/collapse.txt
-$(P_O)/shear/crossover.txt: $(call p_deps,$(P_SHEAR_MEANS)) pipelines/crossover.sh | $(call P_T,crossover)
-	@mkdir -p $(@D)
-	bash pipelines/crossover.sh $(BIN) shear $(P_SHEAR_MEANS) > $@.tmp && mv $@.tmp $@
-$(P_O)/shear/saturation.txt: $(call p_deps,$(P_O)/shear/crossover.txt) pipelines/saturation.awk
-	awk -f pipelines/saturation.awk $< > $@.tmp && mv $@.tmp $@
+	$(LAUNCH) $(BIN)/gran-collapse $< --y div --ec $$(cat $(P_O)/stages/cv) -q $(call p_boot,$(P_O)/div/samples.txt) \
+	    --collapsed $(P_O)/div/collapsed.txt -o $(P_O)/div/collapse.txt
+# L* of each shear curve (found = 0 where a curve has no crossover inside its scales)
+# and the saturation: the saturated curves are left out of the shear collapse.
+$(P_O)/shear/crossover.txt $(P_O)/shear/saturation.txt &: $(call p_deps,$(P_O)/shear/long.txt) | $(call P_T,crossover)
+	$(BIN)/gran-crossover --y shear --allow-none $< --saturation $(P_O)/shear/saturation.txt -o $(P_O)/shear/crossover.txt
 $(P_O)/shear/collapse.txt $(P_O)/shear/collapsed.txt &: $(call p_deps,$(P_O)/shear/long.txt $(P_O)/shear/saturation.txt) | $(call P_T,collapse)
-	$(LAUNCH) $(BIN)/gran-collapse $< --y shear --fit-ec \
+	$(LAUNCH) $(BIN)/gran-collapse $< --y shear --fit-ec $(call p_boot,$(P_O)/shear/samples.txt) \
 	    --max-eps $$(awk '$$1 == "max_eps" { print $$2 }' $(P_O)/shear/saturation.txt) \
-	    --collapsed $(P_O)/shear/collapsed.txt -q > $(P_O)/shear/collapse.txt.tmp
-	mv $(P_O)/shear/collapse.txt.tmp $(P_O)/shear/collapse.txt
+	    --collapsed $(P_O)/shear/collapsed.txt -q -o $(P_O)/shear/collapse.txt
 # eps_cs is a stage too (the shear map, the window-size study), set by the fit.
 $(P_O)/stages-cs.stamp: $(call p_deps,$(P_O)/shear/collapse.txt)
 	bash pipelines/stage_cs.sh $(P_O)/stages $<
 	touch $@
 $(P_O)/stages/cs: | $(P_O)/stages-cs.stamp
 	bash pipelines/stage_cs.sh $(P_O)/stages $(P_O)/shear/collapse.txt
-$(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$(P_BIG_W)-k$(call p_band_level,$s).txt)) pipelines/band.awk
-	for f in $(filter %.txt,$(P_IN)); do awk -v level=$(call p_band_level,$(firstword $(P_FIG7_SAMPLES))) -f pipelines/band.awk $$f; done > $@.tmp && mv $@.tmp $@
+# The band of each sample's large-window shear map at eps_cs (gran-band: direction,
+# existence test, FWHM and the map's resolution), one block per map.
+$(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$(P_BIG_W)-k$(call p_band_level,$s).txt)) | $(call P_T,band)
+	for f in $(P_IN); do $(BIN)/gran-band $$f; done > $@.tmp && mv $@.tmp $@
 
 # --- figures -----------------------------------------------------------------
 # Every figure: figures/SCALE/figN.png and a vector copy figN.pdf, from gnuplot.
@@ -315,8 +369,8 @@ $(P_O)/fig3/disp.txt: $(call p_deps,$(P_FIG3_SAMPLE)) | $(call P_T,biaxial diff)
 	$(BIN)/gran-diff $(P_O)/fig3/snap/$$(awk '$$NF == "a" { print $$1 }' $(P_O)/fig3/snap/index.txt) \
 	    $(P_O)/fig3/snap/$$(awk '$$NF == "b" { print $$1 }' $(P_O)/fig3/snap/index.txt) -o $@
 	rm -rf $(P_O)/fig3/snap
-$(P_O)/fig3/cg.txt: $(call p_deps,$(P_O)/fig3/disp.txt) | $(call P_T,grad cg)
-	$(BIN)/gran-grad $< | $(BIN)/gran-cg - -o $@
+$(P_O)/fig3/cg.txt: $(call p_deps,$(P_O)/fig3/disp.txt) $(P_RATTLER_FILE) | $(call P_T,grad cg)
+	$(BIN)/gran-grad $< $(P_GRAD_OPTS) -q | $(BIN)/gran-cg - -o $@
 $(P_F)/fig3.png $(P_F)/fig3.pdf &: $(call p_deps,$(P_O)/fig3/disp.txt $(P_O)/fig3/cg.txt) pipelines/fig3.gp pipelines/common.gp
 	bash $(P_GP) fig3 $(P_O) $(P_F)
 
@@ -337,12 +391,14 @@ P_FIG7_IN := $(call p_means,cg,$(P_FIG7_WINS)) $(P_O)/dmax.txt
 $(P_F)/fig7.png $(P_F)/fig7.pdf &: $(call p_deps,$(P_FIG7_IN)) pipelines/fig7.gp pipelines/common.gp pipelines/norm.awk
 	bash $(P_GP) fig7 $(P_O) $(P_F) "$(P_FIG7_WINDOWS)" $(P_FIG7_IN)
 
-P_NULL_IN := $(P_DIV_MEANS) $(call p_means,null,$(P_DIV_WINS)) $(P_SHEAR_MEANS) $(call p_means,null,$(P_SHEAR_WINS)) $(P_O)/dmax.txt
+P_NULL_IN := $(P_DIV_MEANS) $(call p_means,null,$(P_DIV_WINS)) $(P_SHEAR_MEANS) $(call p_means,null,$(P_SHEAR_WINS)) $(P_O)/dmax.txt \
+    $(call p_ratios,$(P_DIV_WINS) $(P_SHEAR_WINS))
 $(P_F)/fig-null.png $(P_F)/fig-null.pdf &: $(call p_deps,$(P_NULL_IN)) pipelines/fig-null.gp pipelines/common.gp pipelines/norm.awk
 	bash $(P_GP) fig-null $(P_O) $(P_F) "$(P_DIV_STAGES)" "$(P_SHEAR_STAGES)" $(P_SMALL_W)
 
 P_SUMMARY_IN := $(P_O)/curves/peaks.txt $(P_O)/div/collapse.txt $(P_O)/shear/collapse.txt \
-    $(P_O)/shear/saturation.txt $(P_O)/band.txt $(P_O)/dmax.txt
+    $(P_O)/shear/saturation.txt $(P_O)/band.txt $(P_O)/dmax.txt \
+    $(P_O)/nullratio/$(P_NULL_DIV_WIN).sum $(P_O)/nullratio/$(P_NULL_SHEAR_WIN).sum $(P_RATTLER_FILE)
 $(P_F)/summary.txt: $(call p_deps,$(P_SUMMARY_IN)) pipelines/summary.sh
 	@mkdir -p $(@D)
 	bash pipelines/summary.sh $(P_SUMMARY_IN) > $@.tmp && mv $@.tmp $@
