@@ -31,7 +31,7 @@ struct Writer {
     template <class T> void vec(const std::vector<T>& v)
     {
         put(static_cast<std::uint64_t>(v.size()));
-        s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+        if (!v.empty()) s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     }
     void str(const std::string& v)
     {
@@ -62,7 +62,8 @@ struct Reader {
         if (n != expected) fail("checkpoint array has " + std::to_string(n) + " entries, expected " + std::to_string(expected));
         need(n * sizeof(T));
         v.resize(n);
-        std::memcpy(v.data(), d.data() + pos, n * sizeof(T));
+        // An empty vector's data() may be null, and memcpy(nullptr, p, 0) is undefined.
+        if (n) std::memcpy(v.data(), d.data() + pos, n * sizeof(T));
         pos += n * sizeof(T);
     }
     void str(std::string& v)
@@ -181,6 +182,19 @@ std::string state_problem(const System& s, const BiaxialState& b)
             if (built && !(x >= 0 && x <= 1)) return field(name, "(reduced coordinate) is outside [0, 1]" + at);
         }
     }
+    // Finite is not enough: the predictor must keep every grain near the cell, and the
+    // cell near its size, over a step (a velocity of 1e300 would send a reduced
+    // coordinate beyond any image counter before the instability checks run).
+    const double dt = p.dt, dt2h = 0.5 * dt * dt, dt3s = dt * dt * dt / 6;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double mx = std::abs(s.vx[i]) * dt + std::abs(s.ax[i]) * dt2h + std::abs(s.jx[i]) * dt3s;
+        const double my = std::abs(s.vy[i]) * dt + std::abs(s.ay[i]) * dt2h + std::abs(s.jy[i]) * dt3s;
+        if (!(mx <= 0.1 * s.cx.L && my <= 0.1 * s.cy.L))
+            return field(mx <= 0.1 * s.cx.L ? "vy/ay/jy" : "vx/ax/jx",
+                         "would move grain " + std::to_string(s.id[i]) + " by more than a tenth of the cell in one step");
+    }
+    const double dL = std::abs(s.cx.L1) * dt + std::abs(s.cx.L2) * dt2h + std::abs(s.cx.L3) * dt3s;
+    if (!(dL <= 0.01 * s.cx.L)) return field("cx.L1/L2/L3", "would change the cell by more than 1 % in one step");
     // Image counters leave room for the wrap of the next rebuild.
     constexpr std::int32_t max_image = std::numeric_limits<std::int32_t>::max() - 2;
     for (std::size_t i = 0; i < n; ++i)
@@ -196,8 +210,10 @@ std::string state_problem(const System& s, const BiaxialState& b)
     const auto np = static_cast<std::int64_t>(s.pi.size());
     if (o.contacts < 0 || o.contacts > np || o.sliding < 0 || o.sliding > o.contacts)
         return field("obs.contacts/obs.sliding", "is out of range");
-    for (auto [name, v] : {std::pair{"inertial", b.inertial}, {"sigma3", b.sigma3}, {"strain_rate", b.strain_rate}})
+    for (auto [name, v] : {std::pair{"inertial", b.inertial}, {"sigma3", b.sigma3}})
         if (!positive(v)) return field(name, "must be positive and finite (got " + io::to_text(v) + ")");
+    // Only compared with on resume (the schedule itself is cy.de).
+    if (!non_negative(b.strain_rate)) return field("strain_rate", "must be non-negative and finite");
     if (b.rows.size() % 11) return field("rows", "(curve rows) is ragged");
     for (std::size_t k = 0; k < b.rows.size(); ++k)
         if (!finite(b.rows[k])) return field("rows", "(curve rows) is not finite (row " + std::to_string(k / 11 + 1) + ")");
