@@ -247,7 +247,7 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
     // The run against its outputs, before any work: a hostile interval or strain per step
     // must be an error now, not a run that never ends.
     {
-        const double e = eps1(), todo = out.until - e, span = std::max(std::abs(todo), std::abs(e));
+        const double e = eps1(), remaining = out.until - e, span = std::max(std::abs(remaining), std::abs(e));
         auto count_check = [&](const char* option, double every, double limit, const char* what) {
             if (every > 0 && span / every > limit)
                 throw UsageError(std::string("--") + option + " " + io::to_text(every) + " would write about " +
@@ -255,9 +255,9 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
         };
         count_check("curve-every", out.curve_every, max_curve_rows, "curve rows");
         count_check("checkpoint-every", out.checkpoint_every, max_checkpoints, "checkpoints");
-        if (todo > 0 && todo / sys.cy.de > max_steps)
+        if (remaining > 0 && remaining / sys.cy.de > max_steps)
             throw Failure("reaching eps1 " + io::to_text(out.until) + " from " + io::to_text(e) + " takes about " +
-                          rough(todo / sys.cy.de) + " steps at a strain per step of " + io::to_text(sys.cy.de) +
+                          rough(remaining / sys.cy.de) + " steps at a strain per step of " + io::to_text(sys.cy.de) +
                           " (more than " + rough(max_steps) + ")");
     }
     if (m_resumed && out.snap_text.empty()) {
