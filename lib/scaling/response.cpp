@@ -212,8 +212,15 @@ void write_mean_response(std::ostream& out, const MeanResponse& m)
 
 void write_peaks(std::ostream& out, const Peaks& p, const PeakSettings& s)
 {
-    std::string text = "# errors " + p.errors;
-    if (p.errors == "bootstrap") text += " " + std::to_string(p.replicates) + " seed " + std::to_string(s.seed);
+    // Appends, not chained operator+: GCC 12 raises a false -Wrestrict on "..." + std::string&&.
+    std::string text = "# errors ";
+    text += p.errors;
+    if (p.errors == "bootstrap") {
+        text += ' ';
+        text += std::to_string(p.replicates);
+        text += " seed ";
+        text += std::to_string(s.seed);
+    }
     text += "\n# smooth ";
     io::append_number(text, s.smooth);
     text += "\n# param value err\n";
