@@ -8,3 +8,16 @@ scaling-samples:
 # Median wall time of 5 runs of each step on the shipped ensemble (6 samples x 6 strains).
 bench-scaling: tools
 	@BIN=$(BIN) bash data_samples/scaling/bench.sh
+# Coverage of the collapse errors on planted families (issue 13; bench/coverage.cpp):
+# 12 settings (noise 1, 3, 10 %; homo- and heteroscedastic errors; ec fixed and
+# fitted) x COVERAGE_SEEDS ensembles for Houdayer-Hartmann (240 ensembles, about 4 CPU
+# minutes) and x COVERAGE_BAYES_SEEDS for the slower Bayesian method (120, about 4 more),
+# into bench/results/coverage.txt.
+.PHONY: bench-coverage
+COVERAGE_SEEDS ?= 20
+COVERAGE_BAYES_SEEDS ?= 10
+bench-coverage: $(B)/bench/coverage
+	{ $(B)/bench/coverage --seeds $(COVERAGE_SEEDS) --method hh; echo; \
+	  $(B)/bench/coverage --seeds $(COVERAGE_BAYES_SEEDS) --method bayes; echo; } > bench/results/coverage.txt.tmp
+	mv bench/results/coverage.txt.tmp bench/results/coverage.txt
+	cat bench/results/coverage.txt

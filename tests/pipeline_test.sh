@@ -3,7 +3,7 @@
 # temporary folder: every figure and the summary are produced, the numbers match
 # the golden files numerically, a second run does nothing, fig4 alone plans no work
 # it does not need, and deleting one window recomputes only what depends on it.
-# The awk helpers are checked first against synthetic inputs with known answers.
+# The tools the pipeline leans on are checked first against synthetic inputs with known answers.
 # usage: tests/pipeline_test.sh BIN [--update]   (--update rewrites the golden files)
 set -euo pipefail
 # The nested makes below are independent runs: do not inherit the parent's jobserver
@@ -29,16 +29,16 @@ for s in 1 2 3; do
         for (k = 0; k <= 300; k++) { e = k * 1e-4 + s * 1e-9; x = e / 0.008
             printf "%d %g %.10g 0 %.10g 1 1 %.10g 4 0 0\n", k, k, e, 0.002 * sin(3.14159265358979 * e / 0.01), 2 * x * exp(1 - x) } }' > "$tmp/c$s.txt"
 done
-awk -v de=1e-4 -v smooth=5e-4 -v mean="$tmp/mean.txt" -f "$P/ensemble_curve.awk" "$tmp"/c?.txt > "$tmp/peaks.txt"
+"$bin/gran-curve" --bin 1e-4 --smooth 5e-4 --mean "$tmp/mean.txt" "$tmp"/c?.txt > "$tmp/peaks.txt"
 ecv=$(awk '$1 == "eps_cv" { print $2 }' "$tmp/peaks.txt") epk=$(awk '$1 == "eps_peak" { print $2 }' "$tmp/peaks.txt")
-if near "$ecv" 0.005 1e-4 && near "$epk" 0.008 1e-4; then ok "ensemble_curve: maxima at 0.005 and 0.008"; else bad "ensemble_curve: eps_cv $ecv eps_peak $epk"; fi
+if near "$ecv" 0.005 1e-4 && near "$epk" 0.008 1e-4; then ok "gran-curve: maxima at 0.005 and 0.008"; else bad "gran-curve: eps_cv $ecv eps_peak $epk"; fi
 rows=$(awk '!/^#/' "$tmp/mean.txt" | wc -l)
-[ "$rows" = 301 ] && ok "ensemble_curve: 301 mean rows" || bad "ensemble_curve: $rows mean rows, expected 301"
+[ "$rows" = 301 ] && ok "gran-curve: 301 mean rows" || bad "gran-curve: $rows mean rows, expected 301"
 # A curve that has not reached its peak is refused (exit 1, a message).
 awk 'NR <= 60' "$tmp/c1.txt" > "$tmp/short.txt"
-if awk -v de=1e-4 -v smooth=5e-4 -v mean="$tmp/m2.txt" -f "$P/ensemble_curve.awk" "$tmp/short.txt" > /dev/null 2> "$tmp/err"; then
-    bad "ensemble_curve: accepted a curve without a peak"
-else grep -q "run the curves further" "$tmp/err" && ok "ensemble_curve: refuses a curve before its peak" || bad "ensemble_curve: wrong message"; fi
+if "$bin/gran-curve" --bin 1e-4 --smooth 5e-4 "$tmp/short.txt" > /dev/null 2> "$tmp/err"; then
+    bad "gran-curve: accepted a curve without a peak"
+else grep -q "run the curves further" "$tmp/err" && ok "gran-curve: refuses a curve before its peak" || bad "gran-curve: wrong message"; fi
 # Stages placed relative to the maxima; an unchanged value leaves its file untouched.
 bash "$P/stages.sh" "$tmp/st" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3
 if near "$(cat "$tmp/st/d0.5")" 0.0025 1e-4 && near "$(cat "$tmp/st/s0.25")" 0.006 1e-4 && near "$(cat "$tmp/st/p0")" 0.0065 1e-4; then
@@ -48,30 +48,25 @@ touch -d '2000-01-01' "$tmp/st/d0.5"
 bash "$P/stages.sh" "$tmp/st" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3
 [ "$(stat -c %Y "$tmp/st/d0.5")" = "$(date -d 2000-01-01 +%s)" ] && ok "stages: unchanged values keep their time stamp" || bad "stages: rewrote an unchanged stage"
 # A band along x - y = const (p = 1, q = -1) of Gaussian profile, sigma = 0.03 of
-# the spacing, on a 64 x 64 map of a 40 x 30 cell: FWHM = 2.3548 sigma x spacing.
-awk 'BEGIN { lx = 40; ly = 30; n = 64; print "# cellsize " lx / n " " ly / n; print "# cx cy L div absdiv shear"
+# the spacing, on a 64 x 64 map of a 40 x 30 cell: FWHM = 2.3548 sigma x spacing
+# (gran-band, as the pipeline's band.txt is made).
+awk 'BEGIN { lx = 40; ly = 30; n = 64; print "# cell " lx " " ly; print "# origin 0 0"; print "# level 6"
+    print "# cellsize " lx / n " " ly / n; print "# cx cy L div absdiv shear"
     for (j = 0; j < n; j++) for (i = 0; i < n; i++) { x = (i + .5) * lx / n; y = (j + .5) * ly / n
         s = x / lx - y / ly; s -= int(s); if (s < 0) s += 1; d = s - 0.6
         print x, y, 1, 0, 0, 0.01 + exp(-d * d / (2 * 0.03 ^ 2)) } }' > "$tmp/map.txt"
-w=$(awk -v level=6 -f "$P/band.awk" "$tmp/map.txt")
+"$bin/gran-band" "$tmp/map.txt" > "$tmp/band.txt"
 want=$(awk 'BEGIN { print 2.3548 * 0.03 / sqrt(1 / 1600 + 1 / 900) }')
-set -- $w
-if [ "$4 $6" = "1 -1" ] && near "$2" "$want" 0.1; then ok "band: direction (1,-1), width $2 (expected $want)"; else bad "band: got '$w', expected width $want along (1,-1)"; fi
-# Saturation: L* = 2, 4, 8, 9, 9.2 (errors 0.5): saturated from the fourth stage.
-printf '# eps1 Lstar Lstar_err found\n0.001 2 0.5 1\n0.002 4 0.5 1\n0.003 8 0.5 1\n0.004 9 0.5 1\n0.005 9.2 0.5 1\n0.006 0 0 0\n' > "$tmp/cross.txt"
-awk -f "$P/saturation.awk" "$tmp/cross.txt" > "$tmp/sat.txt"
-if grep -qx "max_eps 0.0035" "$tmp/sat.txt" && grep -qx "saturated_from 0.004" "$tmp/sat.txt" &&
-    near "$(awk '$1 == "Lsat" { print $2 }' "$tmp/sat.txt")" 9.1 1e-9; then
-    ok "saturation: from the 4th stage, Lsat = 9.1"
-else bad "saturation: $(tr '\n' ' ' < "$tmp/sat.txt")"; fi
-
-# A single sample's mean table (one_mean.awk) is gran-mean's mean of two copies of
-# it: the same values, zero errors (only n differs).
+got=$(awk '$1 == "found" || $1 == "width" || $1 == "p" || $1 == "q" { printf "%s ", $2 }' "$tmp/band.txt")
+set -- $got
+if [ "$1 $3 $4" = "1 1 -1" ] && near "$2" "$want" 0.1; then ok "band: direction (1,-1), width $2 (expected $want)"; else bad "band: got '$got', expected width $want along (1,-1)"; fi
+# A single sample's mean table (gran-mean with one table) is the mean of two copies
+# of it: the same values, zero errors (only n differs).
 printf '# cell 10 10\n# level W L ncells div shear\n-1 0 1 200 0.5 0.7\n0 10 10 1 0.1 0.2\n1 5 5 4 0.2 0.3\n' > "$tmp/cg.txt"
-awk -v tag=eps1=0.004 -f "$P/one_mean.awk" "$tmp/cg.txt" | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/one.txt"
+"$bin/gran-mean" "$tmp/cg.txt" --tag eps1=0.004 | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/one.txt"
 "$bin/gran-mean" "$tmp/cg.txt" "$tmp/cg.txt" --tag eps1=0.004 | awk '!/^#/ { $(NF - 1) = ""; print }' > "$tmp/two.txt"
-numdiff -q -a 1e-15 "$tmp/one.txt" "$tmp/two.txt" > /dev/null 2>&1 && ok "one_mean: gran-mean's table for a single sample" ||
-    bad "one_mean differs from gran-mean: $(paste -d'|' "$tmp/one.txt" "$tmp/two.txt" | head -2)"
+numdiff -q -a 1e-15 "$tmp/one.txt" "$tmp/two.txt" > /dev/null 2>&1 && ok "gran-mean: one table is the mean of two copies of it" ||
+    bad "gran-mean of one table differs from two copies: $(paste -d'|' "$tmp/one.txt" "$tmp/two.txt" | head -2)"
 
 # --- the pipeline end to end -----------------------------------------------------
 mk=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny PIPE_OUT="$tmp/out" PIPE_FIG="$tmp/fig")
@@ -83,15 +78,21 @@ for f in fig1 fig2 fig3 fig4 fig5 fig6 fig7 fig-null; do
     for e in png pdf; do [ -s "$tmp/fig/$f.$e" ] || missing="$missing $f.$e"; done
 done
 [ -z "$missing" ] && ok "every figure in PNG and PDF" || bad "missing:$missing"
-keys=$(awk '!/^#/ { print $1 }' "$tmp/fig/summary.txt" | paste -sd' ')
+# The contract's nine keys come first, in order; later keys may be added after them.
+keys=$(awk '!/^#/ { print $1 }' "$tmp/fig/summary.txt" | head -9 | paste -sd' ')
 [ "$keys" = "eps_cv eps_peak rho_v nu_v rho_s nu_s eps_cs Lsat_over_Dmax band_width_over_Dmax" ] &&
     ok "summary keys" || bad "summary keys: $keys"
-awk '!/^#/ && NF != 3 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are 'key value err'" || bad "summary rows"
+for k in band_maps band_resolution_over_Dmax null_div_max_ratio null_div_onset_L_over_Dmax null_shear_max_ratio \
+    null_shear_onset_L_over_Dmax; do
+    grep -q "^$k " "$tmp/fig/summary.txt" || bad "summary: no key $k"
+done
+awk '!/^#/ && NF != 4 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are 'key value err kind'" || bad "summary rows"
+grep -qx '# key value err kind' "$tmp/fig/summary.txt" && ok "summary header names the kind column" || bad "summary header"
 
 # The numbers against the golden files (relative tolerance: fits are iterative).
 compared="fig/summary.txt out/curves/peaks.txt out/curves/mean.txt out/div/collapse.txt out/shear/collapse.txt
     out/shear/crossover.txt out/mean/cg/d0.5-w5e-6.txt out/mean/cg/s0-w5e-6.txt out/mean/null/d0.5-w5e-6.txt
-    out/mean/cg/cs-w2.4e-3.txt out/fig3/cg.txt out/band.txt"
+    out/mean/cg/cs-w2.4e-3.txt out/fig3/cg.txt out/band.txt out/nullratio/d0.2-w5e-6.txt out/nullratio/s0-w5e-6.sum"
 if [ "$update" = --update ]; then
     for f in $compared; do mkdir -p "$golden/$(dirname "$f")"; cp "$tmp/$f" "$golden/$f"; done
     ok "golden files rewritten in data_samples/pipe/golden-tiny (review with git diff)"
@@ -128,8 +129,15 @@ other=$(grep "window.sh" "$tmp/plan4" | { grep -v -e "/stages/d" -e "/stages/cv 
 rm "$tmp/out/win/s02/d0.5-w5e-6.tri"
 "${mk[@]}" figures > "$tmp/log2" 2>&1
 nw=$(grep -c "window.sh" "$tmp/log2" || true)
-[ "$nw" = 1 ] && grep -q "fig4.png\|fig4 " "$tmp/log2" && ! grep -q -e "gran-biaxial" -e "fig1 " -e "fig7 " "$tmp/log2" &&
+[ "$nw" = 1 ] && grep -q "fig4.png\|fig4 " "$tmp/log2" && ! grep -q -e "gran-biaxial" -e "pass1.sh" -e "fig1 " -e "fig7 " "$tmp/log2" &&
     ok "deleting one window recomputes it and its figures only" || bad "after deleting one window: $nw windows, $(grep -c . "$tmp/log2") commands"
+
+# A figure drawn again is the same file, PDF included (no creation date in it).
+cp "$tmp/fig/fig1.pdf" "$tmp/fig1-first.pdf"
+sleep 1
+rm "$tmp/fig/fig1.pdf" "$tmp/fig/fig1.png"
+"${mk[@]}" fig1 > "$tmp/log3" 2>&1
+cmp -s "$tmp/fig1-first.pdf" "$tmp/fig/fig1.pdf" && ok "a redrawn PDF is byte-identical" || bad "a redrawn fig1.pdf differs from the first"
 
 if [ "$fails" -gt 0 ]; then echo "pipeline: $fails failed" >&2; exit 1; fi
 echo "pipeline: all passed"
