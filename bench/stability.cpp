@@ -112,8 +112,8 @@ int main(int argc, char** argv)
                 int outside = 0;
                 for (std::size_t i = 0; i < run.sys.size(); ++i) {
                     // Between rebuilds reduced coordinates drift by at most the skin.
-                    double ex = std::max(-run.sys.sx[i], run.sys.sx[i] - 1);
-                    double ey = std::max(-run.sys.sy[i], run.sys.sy[i] - 1);
+                    double ex = std::max(-run.sys.grain(i).sx, run.sys.grain(i).sx - 1);
+                    double ey = std::max(-run.sys.grain(i).sy, run.sys.grain(i).sy - 1);
                     worst_s = std::max({worst_s, ex, ey});
                     outside += (ex > 0.1 || ey > 0.1);
                 }

@@ -29,21 +29,21 @@ namespace {
 double mean_diameter(const System& s)
 {
     double d = 0;
-    for (double r : s.a) d += 2 * r;
+    for (const Grain& g : s.grains()) d += 2 * g.a;
     return s.size() ? d / static_cast<double>(s.size()) : 1.0;
 }
 
 double min_radius(const System& s)
 {
     double r = INFINITY;
-    for (double v : s.a) r = std::min(r, v);
+    for (const Grain& g : s.grains()) r = std::min(r, g.a);
     return r;
 }
 
 double total_mass(const System& s)
 {
     double m = 0;
-    for (double v : s.inv_m) m += 1.0 / v;
+    for (const Grain& g : s.grains()) m += 1.0 / g.inv_m;
     return m;
 }
 

@@ -123,16 +123,17 @@ std::string encode_checkpoint(const System& s, const BiaxialState& b)
     axis(io, s.cy);
     for (double v : {s.reference.xlo, s.reference.xhi, s.reference.ylo, s.reference.yhi}) w.put(v);
     w.put(s.step); w.put(s.time);
+    const SystemArrays g = s.save_arrays();
     w.put(static_cast<std::uint64_t>(s.size()));
-    w.put(static_cast<std::uint64_t>(s.pi.size()));
-    w.vec(s.id); w.vec(s.type); w.vec(s.imx); w.vec(s.imy);
-    for (const auto* v : {&s.a, &s.inv_m, &s.inv_I, &s.sx, &s.sy, &s.vx, &s.vy, &s.w, &s.ax, &s.ay, &s.aw,
-                          &s.jx, &s.jy, &s.jw, &s.bsx, &s.bsy})
+    w.put(static_cast<std::uint64_t>(g.pi.size()));
+    w.vec(g.id); w.vec(g.type); w.vec(g.imx); w.vec(g.imy);
+    for (const auto* v : {&g.a, &g.inv_m, &g.inv_I, &g.sx, &g.sy, &g.vx, &g.vy, &g.w, &g.d.ax, &g.d.ay, &g.d.aw,
+                          &g.d.jx, &g.d.jy, &g.d.jw, &g.bsx, &g.bsy})
         w.vec(*v);
-    w.put(s.build_Lx); w.put(s.build_Ly);
-    w.vec(s.pi); w.vec(s.pj); w.vec(s.pft);
+    w.put(g.build_Lx); w.put(g.build_Ly);
+    w.vec(g.pi); w.vec(g.pj); w.vec(g.pft);
     observables(io, s.obs);
-    w.put(s.rebuilds);
+    w.put(g.rebuilds);
     // protocol
     w.put(b.inertial); w.put(b.sigma3); w.put(b.strain_rate);
     w.put(static_cast<std::uint64_t>(b.rows.size()));
@@ -183,14 +184,15 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
     r.get(n);
     r.get(np);
     if (n > data.size() || np > data.size()) r.fail("checkpoint counts exceed the file size");
-    r.vec(s.id, n); r.vec(s.type, n); r.vec(s.imx, n); r.vec(s.imy, n);
-    for (auto* v : {&s.a, &s.inv_m, &s.inv_I, &s.sx, &s.sy, &s.vx, &s.vy, &s.w, &s.ax, &s.ay, &s.aw, &s.jx,
-                    &s.jy, &s.jw, &s.bsx, &s.bsy})
+    SystemArrays g;
+    r.vec(g.id, n); r.vec(g.type, n); r.vec(g.imx, n); r.vec(g.imy, n);
+    for (auto* v : {&g.a, &g.inv_m, &g.inv_I, &g.sx, &g.sy, &g.vx, &g.vy, &g.w, &g.d.ax, &g.d.ay, &g.d.aw, &g.d.jx,
+                    &g.d.jy, &g.d.jw, &g.bsx, &g.bsy})
         r.vec(*v, n);
-    r.get(s.build_Lx); r.get(s.build_Ly);
-    r.vec(s.pi, np); r.vec(s.pj, np); r.vec(s.pft, np);
+    r.get(g.build_Lx); r.get(g.build_Ly);
+    r.vec(g.pi, np); r.vec(g.pj, np); r.vec(g.pft, np);
     observables(io, s.obs);
-    r.get(s.rebuilds);
+    r.get(g.rebuilds);
     r.get(b.inertial); r.get(b.sigma3); r.get(b.strain_rate);
     std::uint64_t nrows;
     r.get(nrows);
@@ -213,16 +215,16 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
     if (r.pos != r.d.size()) r.fail("trailing bytes in checkpoint");
     // Sanity: indices in range, pairs sorted by first index, finite state.
     for (std::uint64_t k = 0; k < np; ++k) {
-        if (s.pi[k] < 0 || s.pj[k] < 0 || static_cast<std::uint64_t>(s.pi[k]) >= n ||
-            static_cast<std::uint64_t>(s.pj[k]) >= n || s.pi[k] >= s.pj[k] || (k && s.pi[k] < s.pi[k - 1]))
+        if (g.pi[k] < 0 || g.pj[k] < 0 || static_cast<std::uint64_t>(g.pi[k]) >= n ||
+            static_cast<std::uint64_t>(g.pj[k]) >= n || g.pi[k] >= g.pj[k] || (k && g.pi[k] < g.pi[k - 1]))
             r.fail("checkpoint neighbour list is inconsistent");
     }
     for (std::uint64_t i = 0; i < n; ++i)
-        if (!(s.a[i] > 0) || !std::isfinite(s.sx[i] + s.sy[i] + s.vx[i] + s.vy[i] + s.w[i]))
+        if (!(g.a[i] > 0) || !std::isfinite(g.sx[i] + g.sy[i] + g.vx[i] + g.vy[i] + g.w[i]))
             r.fail("checkpoint grain state is not finite");
     if (!(s.cx.L > 0 && s.cy.L > 0 && s.p.dt > 0)) r.fail("checkpoint cell or time step is not positive");
     if (b.rows.size() % 11) r.fail("checkpoint curve rows are ragged");
-    s.index_pairs();
+    s.restore_arrays(std::move(g));
 }
 
 } // namespace gran::dem

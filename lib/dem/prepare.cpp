@@ -117,7 +117,7 @@ PrepareResult prepare(const PrepareOptions& o, const std::function<void(const st
             if (now - last > std::chrono::milliseconds(500)) {
                 last = now;
                 double area = 0;
-                for (double r : s.a) area += M_PI * r * r;
+                for (const Grain& g : s.grains()) area += M_PI * g.a * g.a;
                 std::ostringstream line;
                 line.precision(4);
                 line << "step " << steps << "  phi " << area / (s.cx.L * s.cy.L) << "  stress error " << serr
@@ -143,7 +143,7 @@ PrepareResult prepare(const PrepareOptions& o, const std::function<void(const st
     c.timestep = 0;
     c.time = 0;
     double area = 0;
-    for (double r : s.a) area += M_PI * r * r;
+    for (const Grain& g : s.grains()) area += M_PI * g.a * g.a;
     res.steps = steps;
     res.packing_fraction = area / c.box.area();
     res.coordination = 2.0 * static_cast<double>(s.obs.contacts) / static_cast<double>(n);

@@ -80,36 +80,28 @@ void System::load(const io::Configuration& c)
     reference = c.has_reference ? c.reference : c.box;
     step = c.timestep;
     time = c.time;
-    id = c.id;
-    type = c.type;
-    imx = c.ix;
-    imy = c.iy;
-    a = c.radius;
-    inv_m.resize(n);
-    inv_I.resize(n);
-    sx.resize(n);
-    sy.resize(n);
+    m_id = c.id;
+    m_type = c.type;
+    m_imx = c.ix;
+    m_imy = c.iy;
+    m_g.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const double m = M_PI * a[i] * a[i]; // rho = 1 per unit area
-        inv_m[i] = 1.0 / m;
-        inv_I[i] = 2.0 / (m * a[i] * a[i]); // I = m a^2 / 2
-        sx[i] = (c.x[i] - xlo) / cx.L;
-        sy[i] = (c.y[i] - ylo) / cy.L;
+        Grain& g = m_g[i];
+        g.a = c.radius[i];
+        const double m = M_PI * g.a * g.a; // rho = 1 per unit area
+        g.inv_m = 1.0 / m;
+        g.inv_I = 2.0 / (m * g.a * g.a); // I = m a^2 / 2
+        g.sx = (c.x[i] - xlo) / cx.L;
+        g.sy = (c.y[i] - ylo) / cy.L;
+        g.vx = c.has_velocities ? c.vx[i] : 0.0;
+        g.vy = c.has_velocities ? c.vy[i] : 0.0;
+        g.w = c.has_velocities ? c.omega[i] : 0.0;
     }
-    if (c.has_velocities) {
-        vx = c.vx;
-        vy = c.vy;
-        w = c.omega;
-    } else {
-        vx.assign(n, 0);
-        vy.assign(n, 0);
-        w.assign(n, 0);
-    }
-    ax.assign(n, 0); ay.assign(n, 0); aw.assign(n, 0);
-    jx.assign(n, 0); jy.assign(n, 0); jw.assign(n, 0);
-    pi.clear();
-    pj.clear();
-    pft.clear();
+    m_integ = GearPC3{};
+    std::visit([&](auto& integ) { integ.resize(n); }, m_integ);
+    m_pi.clear();
+    m_pj.clear();
+    m_pft.clear();
     rebuild();
     initial_forces();
 }
@@ -128,16 +120,17 @@ io::Configuration System::configuration() const
     c.resize(n);
     std::vector<std::int32_t> order(n);
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::int32_t u, std::int32_t v) { return id[u] < id[v]; });
+    std::sort(order.begin(), order.end(), [&](std::int32_t u, std::int32_t v) { return m_id[u] < m_id[v]; });
     const double Lx = cx.L, Ly = cy.L;
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = order[k];
-        c.id[k] = id[i];
-        c.type[k] = type[i];
-        c.radius[k] = a[i];
-        double fx = std::floor(sx[i]), fy = std::floor(sy[i]);
-        double ux = sx[i] - fx, uy = sy[i] - fy;
-        std::int32_t mx = imx[i] + static_cast<std::int32_t>(fx), my = imy[i] + static_cast<std::int32_t>(fy);
+        const Grain& g = m_g[i];
+        c.id[k] = m_id[i];
+        c.type[k] = m_type[i];
+        c.radius[k] = g.a;
+        double fx = std::floor(g.sx), fy = std::floor(g.sy);
+        double ux = g.sx - fx, uy = g.sy - fy;
+        std::int32_t mx = m_imx[i] + static_cast<std::int32_t>(fx), my = m_imy[i] + static_cast<std::int32_t>(fy);
         double x = xlo + ux * Lx, y = ylo + uy * Ly;
         wrap_coordinate(x, mx, xlo, Lx);
         wrap_coordinate(y, my, ylo, Ly);
@@ -146,9 +139,9 @@ io::Configuration System::configuration() const
         c.ix[k] = mx;
         c.iy[k] = my;
         // Total velocity: fluctuation plus the affine field h' h^-1 (r - lo) of the primary image.
-        c.vx[k] = vx[i] + cx.L1 * (x - xlo) / Lx;
-        c.vy[k] = vy[i] + cy.L1 * (y - ylo) / Ly;
-        c.omega[k] = w[i];
+        c.vx[k] = g.vx + cx.L1 * (x - xlo) / Lx;
+        c.vy[k] = g.vy + cy.L1 * (y - ylo) / Ly;
+        c.omega[k] = g.w;
     }
     return c;
 }
@@ -156,10 +149,77 @@ io::Configuration System::configuration() const
 void System::momentum(double& px, double& py) const
 {
     px = py = 0;
-    for (std::size_t i = 0; i < size(); ++i) {
-        px += vx[i] / inv_m[i];
-        py += vy[i] / inv_m[i];
+    for (const Grain& g : m_g) {
+        px += g.vx / g.inv_m;
+        py += g.vy / g.inv_m;
     }
+}
+
+void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
+{
+    m_g[i].inv_m = inv_m;
+    m_g[i].inv_I = inv_I;
+    m_mass[i] = 1.0 / inv_m;
+    m_inertia[i] = 1.0 / inv_I;
+    m_eta_k_n = -1; // the pair damping depends on the masses
+}
+
+SystemArrays System::save_arrays() const
+{
+    SystemArrays s;
+    const std::size_t n = size();
+    s.id = m_id;
+    s.type = m_type;
+    s.imx = m_imx;
+    s.imy = m_imy;
+    for (auto* v : {&s.a, &s.inv_m, &s.inv_I, &s.sx, &s.sy, &s.vx, &s.vy, &s.w}) v->resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Grain& g = m_g[i];
+        s.a[i] = g.a; s.inv_m[i] = g.inv_m; s.inv_I[i] = g.inv_I;
+        s.sx[i] = g.sx; s.sy[i] = g.sy; s.vx[i] = g.vx; s.vy[i] = g.vy; s.w[i] = g.w;
+    }
+    s.d = std::visit([](const auto& integ) { return integ.save(); }, m_integ);
+    s.bsx = m_bsx;
+    s.bsy = m_bsy;
+    s.build_Lx = m_build_Lx;
+    s.build_Ly = m_build_Ly;
+    s.pi = m_pi;
+    s.pj = m_pj;
+    s.pft = m_pft;
+    s.rebuilds = m_rebuilds;
+    return s;
+}
+
+void System::restore_arrays(SystemArrays&& s)
+{
+    const std::size_t n = s.id.size(), np = s.pi.size();
+    for (std::size_t len : {s.type.size(), s.imx.size(), s.imy.size(), s.a.size(), s.inv_m.size(), s.inv_I.size(),
+                            s.sx.size(), s.sy.size(), s.vx.size(), s.vy.size(), s.w.size(), s.d.ax.size(),
+                            s.bsx.size(), s.bsy.size()})
+        if (len != n) throw Failure("grain arrays differ in length");
+    if (s.pj.size() != np || s.pft.size() != np) throw Failure("pair arrays differ in length");
+    m_id = std::move(s.id);
+    m_type = std::move(s.type);
+    m_imx = std::move(s.imx);
+    m_imy = std::move(s.imy);
+    m_g.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Grain& g = m_g[i];
+        g.a = s.a[i]; g.inv_m = s.inv_m[i]; g.inv_I = s.inv_I[i];
+        g.sx = s.sx[i]; g.sy = s.sy[i]; g.vx = s.vx[i]; g.vy = s.vy[i]; g.w = s.w[i];
+    }
+    if (p.integrator == Integrator::gear) m_integ = GearPC3{};
+    else m_integ = VelocityVerlet{};
+    std::visit([&](auto& integ) { integ.restore(std::move(s.d)); }, m_integ);
+    m_bsx = std::move(s.bsx);
+    m_bsy = std::move(s.bsy);
+    m_build_Lx = s.build_Lx;
+    m_build_Ly = s.build_Ly;
+    m_pi = std::move(s.pi);
+    m_pj = std::move(s.pj);
+    m_pft = std::move(s.pft);
+    m_rebuilds = s.rebuilds;
+    index_pairs();
 }
 
 void System::fail_instability(const std::string& what) const
@@ -173,12 +233,12 @@ void System::fail_instability(const std::string& what) const
 void System::rebuild()
 {
     const std::size_t n = size();
-    ++rebuilds;
+    ++m_rebuilds;
     m_amax = 0;
-    m_amin = n ? a[0] : 0;
-    for (double r : a) {
-        m_amax = std::max(m_amax, r);
-        m_amin = std::min(m_amin, r);
+    m_amin = n ? m_g[0].a : 0;
+    for (const Grain& g : m_g) {
+        m_amax = std::max(m_amax, g.a);
+        m_amin = std::min(m_amin, g.a);
     }
     const double Lx = cx.L, Ly = cy.L;
     const double rc = 2 * m_amax + p.skin;
@@ -188,20 +248,21 @@ void System::rebuild()
                       number(2 * rc));
     // Wrap reduced positions into [0, 1), counting images.
     for (std::size_t i = 0; i < n; ++i) {
-        double f = std::floor(sx[i]);
-        if (f != 0) { sx[i] -= f; imx[i] += static_cast<std::int32_t>(f); }
-        if (sx[i] >= 1) { sx[i] -= 1; imx[i] += 1; }
-        f = std::floor(sy[i]);
-        if (f != 0) { sy[i] -= f; imy[i] += static_cast<std::int32_t>(f); }
-        if (sy[i] >= 1) { sy[i] -= 1; imy[i] += 1; }
+        Grain& g = m_g[i];
+        double f = std::floor(g.sx);
+        if (f != 0) { g.sx -= f; m_imx[i] += static_cast<std::int32_t>(f); }
+        if (g.sx >= 1) { g.sx -= 1; m_imx[i] += 1; }
+        f = std::floor(g.sy);
+        if (f != 0) { g.sy -= f; m_imy[i] += static_cast<std::int32_t>(f); }
+        if (g.sy >= 1) { g.sy -= 1; m_imy[i] += 1; }
     }
     const int nbx = std::max(1, static_cast<int>(Lx / rc)), nby = std::max(1, static_cast<int>(Ly / rc));
     const bool cells = nbx >= 3 && nby >= 3;
     const std::size_t nbins = cells ? static_cast<std::size_t>(nbx) * nby : 1;
     std::vector<std::int32_t> bin(n), bin_start(nbins + 1, 0), order(n);
     for (std::size_t i = 0; i < n; ++i) {
-        int bx = cells ? std::min(nbx - 1, static_cast<int>(sx[i] * nbx)) : 0;
-        int by = cells ? std::min(nby - 1, static_cast<int>(sy[i] * nby)) : 0;
+        int bx = cells ? std::min(nbx - 1, static_cast<int>(m_g[i].sx * nbx)) : 0;
+        int by = cells ? std::min(nby - 1, static_cast<int>(m_g[i].sy * nby)) : 0;
         bin[i] = by * (cells ? nbx : 1) + bx;
         bin_start[bin[i] + 1]++;
     }
@@ -214,13 +275,13 @@ void System::rebuild()
     std::vector<std::int32_t> newindex(n);
     if (p.sort) {
         for (std::size_t k = 0; k < n; ++k) newindex[order[k]] = static_cast<std::int32_t>(k);
-        std::vector<double> td;
-        std::vector<std::int32_t> ti;
         std::vector<std::int64_t> tl;
-        permute(id, order, tl);
-        for (auto* v : {&type, &imx, &imy}) permute(*v, order, ti);
-        for (auto* v : {&a, &inv_m, &inv_I, &sx, &sy, &vx, &vy, &w, &ax, &ay, &aw, &jx, &jy, &jw})
-            permute(*v, order, td);
+        std::vector<std::int32_t> ti;
+        std::vector<Grain> tg;
+        permute(m_id, order, tl);
+        for (auto* v : {&m_type, &m_imx, &m_imy}) permute(*v, order, ti);
+        permute(m_g, order, tg);
+        std::visit([&](auto& integ) { integ.permute(order); }, m_integ);
         std::vector<std::int32_t> tb;
         permute(bin, order, tb);
         std::iota(order.begin(), order.end(), 0);
@@ -228,24 +289,25 @@ void System::rebuild()
         std::iota(newindex.begin(), newindex.end(), 0);
     }
     std::vector<std::pair<std::uint64_t, double>> history;
-    for (std::size_t k = 0; k < pi.size(); ++k) {
-        if (pft[k] == 0) continue;
-        std::uint32_t u = newindex[pi[k]], v = newindex[pj[k]];
+    for (std::size_t k = 0; k < m_pi.size(); ++k) {
+        if (m_pft[k] == 0) continue;
+        std::uint32_t u = newindex[m_pi[k]], v = newindex[m_pj[k]];
         if (u > v) std::swap(u, v);
-        history.emplace_back((static_cast<std::uint64_t>(u) << 32) | v, pft[k]);
+        history.emplace_back((static_cast<std::uint64_t>(u) << 32) | v, m_pft[k]);
     }
     std::sort(history.begin(), history.end());
 
     // Search: per grain, partners j > i within a_i + a_j + skin; two passes (count, fill).
     const double skin = p.skin;
+    const Grain* G = m_g.data();
     std::vector<std::int32_t> count(n + 1, 0);
     std::vector<std::int32_t> new_pi, new_pj;
     auto scan = [&](std::size_t i, auto&& emit) {
-        const double xi = sx[i], yi = sy[i], ai = a[i];
+        const double xi = G[i].sx, yi = G[i].sy, ai = G[i].a;
         auto test = [&](std::size_t j) {
             if (j <= i) return;
-            double dx = wrap_half(sx[j] - xi) * Lx, dy = wrap_half(sy[j] - yi) * Ly;
-            double cut = ai + a[j] + skin;
+            double dx = wrap_half(G[j].sx - xi) * Lx, dy = wrap_half(G[j].sy - yi) * Ly;
+            double cut = ai + G[j].a + skin;
             if (dx * dx + dy * dy < cut * cut) emit(static_cast<std::int32_t>(j));
         };
         if (!cells) {
@@ -289,30 +351,34 @@ void System::rebuild()
             if (it != history.end() && it->first == key) new_ft[q] = it->second;
         }
     }
-    pi.swap(new_pi);
-    pj.swap(new_pj);
-    pft.swap(new_ft);
-    bsx = sx;
-    bsy = sy;
-    build_Lx = Lx;
-    build_Ly = Ly;
+    m_pi.swap(new_pi);
+    m_pj.swap(new_pj);
+    m_pft.swap(new_ft);
+    m_bsx.resize(n);
+    m_bsy.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        m_bsx[i] = m_g[i].sx;
+        m_bsy[i] = m_g[i].sy;
+    }
+    m_build_Lx = Lx;
+    m_build_Ly = Ly;
     index_pairs();
 }
 
 void System::index_pairs()
 {
-    const std::size_t n = size(), np = pi.size();
+    const std::size_t n = size(), np = m_pi.size();
     m_amax = 0;
-    m_amin = n ? a[0] : 0;
-    for (double r : a) {
-        m_amax = std::max(m_amax, r);
-        m_amin = std::min(m_amin, r);
+    m_amin = n ? m_g[0].a : 0;
+    for (const Grain& g : m_g) {
+        m_amax = std::max(m_amax, g.a);
+        m_amin = std::min(m_amin, g.a);
     }
     m_first.assign(n + 1, 0);
     m_second_begin.assign(n + 1, 0);
     for (std::size_t k = 0; k < np; ++k) {
-        m_first[pi[k] + 1]++;
-        m_second_begin[pj[k] + 1]++;
+        m_first[m_pi[k] + 1]++;
+        m_second_begin[m_pj[k] + 1]++;
     }
     for (std::size_t i = 0; i < n; ++i) {
         m_first[i + 1] += m_first[i];
@@ -320,65 +386,66 @@ void System::index_pairs()
     }
     m_second.resize(np);
     std::vector<std::int32_t> fill(m_second_begin.begin(), m_second_begin.end() - 1);
-    for (std::size_t k = 0; k < np; ++k) m_second[fill[pj[k]]++] = static_cast<std::int32_t>(k);
+    for (std::size_t k = 0; k < np; ++k) m_second[fill[m_pj[k]]++] = static_cast<std::int32_t>(k);
     m_pfx.assign(np, 0);
     m_pfy.assign(np, 0);
     m_pflag.assign(np, 0);
-    m_peta.resize(np);
     m_mass.resize(n);
     m_inertia.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        m_mass[i] = 1.0 / inv_m[i];
-        m_inertia[i] = 1.0 / inv_I[i];
+        m_mass[i] = 1.0 / m_g[i].inv_m;
+        m_inertia[i] = 1.0 / m_g[i].inv_I;
     }
-    const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
-    for (std::size_t k = 0; k < np; ++k) m_peta[k] = eta0 * std::sqrt(1.0 / (inv_m[pi[k]] + inv_m[pj[k]]));
+    refresh_damping();
     m_fx.resize(n);
     m_fy.resize(n);
     m_tq.resize(n);
+}
+
+void System::refresh_damping()
+{
+    const std::size_t np = m_pi.size();
+    m_peta.resize(np);
+    const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
+    for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta(eta0, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+    m_eta_k_n = p.k_n;
+    m_eta_zeta = p.zeta;
 }
 
 void System::check_rebuild(double max_disp2)
 {
     // A pair outside the list was at least R + skin apart (R <= 2 a_max) at the build; now its
     // separation is at least lambda (R + skin) - 2 d_max, lambda the smallest edge ratio.
-    const double lambda = std::min(cx.L / build_Lx, cy.L / build_Ly);
+    const double lambda = std::min(cx.L / m_build_Lx, cy.L / m_build_Ly);
     const double R = 2 * m_amax;
     if (2 * std::sqrt(max_disp2) + (1 - lambda) * R >= p.skin * lambda) rebuild();
 }
 
 // ------------------------------------------------------------------ forces
 
-void System::compute_forces(int stage)
+template <class Corr> void System::compute_forces(bool advance_history, Corr&& corr)
 {
-    const bool advance_history = stage != 0;
-    const std::size_t n = size(), np = pi.size();
+    const std::size_t n = size(), np = m_pi.size();
+    if (p.k_n != m_eta_k_n || p.zeta != m_eta_zeta) refresh_damping();
     const double Lx = cx.L, Ly = cy.L;
     // Affine rate h' h^-1 of the cell: enters every relative velocity, across the boundary or not.
     const double ex = cx.L1 / Lx, ey = cy.L1 / Ly;
-    const double k_n = p.k_n, k_t = p.k_n * p.kt_ratio, mu = p.mu;
+    const LawParams law{p.k_n, p.k_n * p.kt_ratio, p.mu};
     const double dt = advance_history ? p.dt : 0.0;
     const double lim = p.max_overlap;
     const std::size_t nbp = (np + pair_block - 1) / pair_block, nbg = (n + grain_block - 1) / grain_block;
     m_block.assign((nbp + nbg) * nvals, 0.0);
     double* bp = m_block.data();
     double* bg = m_block.data() + nbp * nvals;
-    const std::int32_t* PI = pi.data();
-    const std::int32_t* PJ = pj.data();
-    double* FT = pft.data();
+    const std::int32_t* PI = m_pi.data();
+    const std::int32_t* PJ = m_pj.data();
+    double* FT = m_pft.data();
     double* PFX = m_pfx.data();
     double* PFY = m_pfy.data();
     std::uint8_t* FLAG = m_pflag.data();
-    const double *SX = sx.data(), *SY = sy.data(), *VX = vx.data(), *VY = vy.data(), *W = w.data();
-    const double *A = a.data(), *IM = inv_m.data(), *II = inv_I.data();
+    Grain* G = m_g.data();
     const double* ETA = m_peta.data();
     const double *MM = m_mass.data(), *MI = m_inertia.data();
-    // integrator state for the fused correction
-    double *MSX = sx.data(), *MSY = sy.data(), *MVX = vx.data(), *MVY = vy.data(), *MW = w.data();
-    double *AX = ax.data(), *AY = ay.data(), *AW = aw.data(), *JX = jx.data(), *JY = jy.data(), *JW = jw.data();
-    const double dtc = p.dt, dt2h = 0.5 * dtc * dtc;
-    const double cr = gear_c0 * dt2h, cv = gear_c1 * 0.5 * dtc, cj = gear_c3 * 3.0 / dtc;
-    const double ilx = 1.0 / Lx, ily = 1.0 / Ly;
 
 #pragma omp parallel if (n >= parallel_threshold)
     {
@@ -397,15 +464,16 @@ void System::compute_forces(int stage)
                     gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
                 for (int l = 0; l < m; ++l) {
                     const std::size_t k = g + l;
-                    const std::int32_t i = PI[k], j = PJ[k];
-                    gdx[l] = SX[j] - SX[i];
-                    gdy[l] = SY[j] - SY[i];
-                    gdvx[l] = VX[j] - VX[i];
-                    gdvy[l] = VY[j] - VY[i];
-                    gai[l] = A[i];
-                    gaj[l] = A[j];
-                    gwi[l] = W[i];
-                    gwj[l] = W[j];
+                    const Grain& gi = G[PI[k]];
+                    const Grain& gj = G[PJ[k]];
+                    gdx[l] = gj.sx - gi.sx;
+                    gdy[l] = gj.sy - gi.sy;
+                    gdvx[l] = gj.vx - gi.vx;
+                    gdvy[l] = gj.vy - gi.vy;
+                    gai[l] = gi.a;
+                    gaj[l] = gj.a;
+                    gwi[l] = gi.w;
+                    gwj[l] = gj.w;
                     gft[l] = FT[k];
                     geta[l] = ETA[k];
                 }
@@ -417,42 +485,29 @@ void System::compute_forces(int stage)
                 alignas(64) double oft[lanes], ofx[lanes], ofy[lanes], ofl[lanes];
                 for (int l = 0; l < lanes; ++l) {
                     const double sdx = gdx[l], sdy = gdy[l];
+                    // minimum image of the reduced separation, then l = h (s_j - s_i)
                     const double dx = (sdx > 0.5 ? sdx - 1.0 : (sdx < -0.5 ? sdx + 1.0 : sdx)) * Lx;
                     const double dy = (sdy > 0.5 ? sdy - 1.0 : (sdy < -0.5 ? sdy + 1.0 : sdy)) * Ly;
-                    const double R = gai[l] + gaj[l];
-                    const double r2 = dx * dx + dy * dy;
-                    const double c = r2 < R * R ? 1.0 : 0.0;       // contact
-                    const double r = std::sqrt(c > 0 ? r2 : R * R + 1.0);
-                    const double inv_r = 1.0 / r;
-                    const double nx = dx * inv_r, ny = dy * inv_r; // unit normal from i to j
-                    const double delta = c > 0 ? R - r : 0.0;      // overlap
-                    // Relative velocity of j with respect to i: fluctuations plus the affine part.
-                    const double vrx = gdvx[l] + ex * dx;
-                    const double vry = gdvy[l] + ey * dy;
-                    const double v_n = vrx * nx + vry * ny;                                        // > 0 separating
-                    const double v_t = -vrx * ny + vry * nx - (gai[l] * gwi[l] + gaj[l] * gwj[l]); // along t = (-n_y, n_x)
-                    const double fn0 = k_n * delta - geta[l] * v_n; // eta = 2 zeta sqrt(m_ij k_n)
-                    const double f_n = (c > 0 && fn0 > 0) ? fn0 : 0.0; // never attractive, 0 when open
-                    const double ft0 = c > 0 ? gft[l] + k_t * v_t * dt : 0.0; // history reset when open
-                    const double f_max = mu * f_n;
-                    const double sl = std::abs(ft0) > f_max ? 1.0 : 0.0;
-                    const double f_t = sl > 0 ? std::copysign(f_max, ft0) : ft0; // Coulomb slip
-                    oft[l] = f_t;
-                    ofl[l] = c + 2 * sl;
+                    const PairGeometry q = pair_geometry(dx, dy, gai[l] + gaj[l]);
+                    const RelativeVelocity v =
+                        relative_velocity(gdvx[l], gdvy[l], ex, ey, dx, dy, q.nx, q.ny, gai[l], gwi[l], gaj[l], gwj[l]);
+                    const ContactForce f = hooke_coulomb(law, q.c, q.delta, v.v_n, v.v_t, gft[l], geta[l], dt);
+                    oft[l] = f.f_t;
+                    ofl[l] = q.c + 2 * f.sliding;
                     // Force on i: -f_n n + f_t t; on j the opposite.
-                    const double Fx = -f_n * nx - f_t * ny;
-                    const double Fy = -f_n * ny + f_t * nx;
+                    const double Fx = -f.f_n * q.nx - f.f_t * q.ny;
+                    const double Fy = -f.f_n * q.ny + f.f_t * q.nx;
                     ofx[l] = Fx;
                     ofy[l] = Fy;
                     // sigma_ab = (1/A) sum f_a l_b with f the force on j and l = r_j - r_i.
                     acc_xx[l] -= Fx * dx;
                     acc_yy[l] -= Fy * dy;
                     acc_xy[l] -= 0.5 * (Fx * dy + Fy * dx);
-                    acc_el[l] += 0.5 * k_n * delta * delta;
-                    acc_fn[l] += f_n;
-                    acc_nc[l] += c;
-                    acc_ns[l] += sl;
-                    const double ov = delta / (gai[l] < gaj[l] ? gai[l] : gaj[l]);
+                    acc_el[l] += 0.5 * law.k_n * q.delta * q.delta;
+                    acc_fn[l] += f.f_n;
+                    acc_nc[l] += q.c;
+                    acc_ns[l] += f.sliding;
+                    const double ov = q.delta / (gai[l] < gaj[l] ? gai[l] : gaj[l]);
                     acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
                 }
                 for (int l = 0; l < m; ++l) {
@@ -472,12 +527,13 @@ void System::compute_forces(int stage)
             }
             if (!(ovmax <= lim)) // rare: find the first offending pair of the block
                 for (std::size_t k = k0; k < k1 && bad < 0; ++k) {
-                    const std::int32_t i = PI[k], j = PJ[k];
-                    const double dx = wrap_half(SX[j] - SX[i]) * Lx, dy = wrap_half(SY[j] - SY[i]) * Ly;
-                    const double d = A[i] + A[j] - std::sqrt(dx * dx + dy * dy);
-                    if (!(d <= lim * std::min(A[i], A[j]))) {
+                    const Grain& gi = G[PI[k]];
+                    const Grain& gj = G[PJ[k]];
+                    const double dx = wrap_half(gj.sx - gi.sx) * Lx, dy = wrap_half(gj.sy - gi.sy) * Ly;
+                    const double d = gi.a + gj.a - std::sqrt(dx * dx + dy * dy);
+                    if (!(d <= lim * std::min(gi.a, gj.a))) {
                         bad = static_cast<double>(k);
-                        bad_ratio = d / std::min(A[i], A[j]);
+                        bad_ratio = d / std::min(gi.a, gj.a);
                     }
                 }
             double* o = bp + b * nvals;
@@ -506,37 +562,21 @@ void System::compute_forces(int stage)
                     fy -= PFY[k];
                     t += FT[k];
                 }
+                Grain& g = G[i];
                 FX[i] = fx;
                 FY[i] = fy;
-                TQ[i] = A[i] * t; // torque of f_t t at lever arm a_i (same sign on both grains)
+                TQ[i] = g.a * t; // torque of f_t t at lever arm a_i (same sign on both grains)
                 if (!std::isfinite(fx + fy + t) && bad < 0) bad = static_cast<double>(i);
                 const double m = MM[i];
-                kxx += m * VX[i] * VX[i];
-                kyy += m * VY[i] * VY[i];
-                kxy += m * VX[i] * VY[i];
+                kxx += m * g.vx * g.vx;
+                kyy += m * g.vy * g.vy;
+                kxy += m * g.vx * g.vy;
                 unb += std::sqrt(fx * fx + fy * fy);
-                if (stage == 0) continue;
-                // Integrator correction, fused here to stream through the grains once.
-                const double gx = fx * IM[i], gy = fy * IM[i], gw = TQ[i] * II[i];
-                if (stage == 1) { // Gear corrector with Delta a = F/m - a_predicted
-                    const double dx = gx - AX[i], dy = gy - AY[i], dw = gw - AW[i];
-                    MSX[i] += cr * dx * ilx;
-                    MSY[i] += cr * dy * ily;
-                    MVX[i] += cv * dx;
-                    MVY[i] += cv * dy;
-                    MW[i] += cv * dw;
-                    JX[i] += cj * dx;
-                    JY[i] += cj * dy;
-                    JW[i] += cj * dw;
-                } else { // Verlet second half kick
-                    MVX[i] += 0.5 * dtc * gx;
-                    MVY[i] += 0.5 * dtc * gy;
-                    MW[i] += 0.5 * dtc * gw;
+                if constexpr (!std::is_same_v<std::decay_t<Corr>, std::nullptr_t>) {
+                    // The integrator's correction, fused here to stream through the grains once.
+                    corr(g, i, fx * g.inv_m, fy * g.inv_m, TQ[i] * g.inv_I);
+                    ke += 0.5 * ((g.vx * g.vx + g.vy * g.vy) * m + g.w * g.w * MI[i]);
                 }
-                AX[i] = gx;
-                AY[i] = gy;
-                AW[i] = gw;
-                ke += 0.5 * ((MVX[i] * MVX[i] + MVY[i] * MVY[i]) * m + MW[i] * MW[i] * MI[i]);
             }
             double* o = bg + b * nvals;
             o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad; o[5] = ke;
@@ -562,12 +602,12 @@ void System::compute_forces(int stage)
     }
     if (bad_grain >= 0) {
         std::size_t i = static_cast<std::size_t>(bad_grain);
-        fail_instability("the force on grain " + std::to_string(id[i]) + " is not finite");
+        fail_instability("the force on grain " + std::to_string(m_id[i]) + " is not finite");
     }
     if (bad_pair >= 0) {
         // Positions were already corrected in the fused pass: report the overlap as measured.
         std::size_t k = static_cast<std::size_t>(bad_pair);
-        fail_instability("grains " + std::to_string(id[pi[k]]) + " and " + std::to_string(id[pj[k]]) +
+        fail_instability("grains " + std::to_string(m_id[m_pi[k]]) + " and " + std::to_string(m_id[m_pj[k]]) +
                          " overlap by " + number(bad_ratio) + " of the smaller radius (limit " + number(lim) + ")");
     }
     const double area = Lx * Ly;
@@ -577,23 +617,33 @@ void System::compute_forces(int stage)
     o.sxx = o.sxx_c + kxx / area;
     o.syy = o.syy_c + kyy / area;
     o.sxy = o.sxy_c + kxy / area;
-    o.ke = stage == 0 ? obs.ke : ke;
+    o.ke = advance_history ? ke : obs.ke;
     obs = o;
+}
+
+void System::start_integrator()
+{
+    const bool gear = p.integrator == Integrator::gear;
+    if (gear != std::holds_alternative<GearPC3>(m_integ)) {
+        if (gear) m_integ = GearPC3{};
+        else m_integ = VelocityVerlet{};
+        std::visit([&](auto& integ) { integ.resize(size()); }, m_integ);
+    }
 }
 
 void System::initial_forces()
 {
-    compute_forces(0);
+    start_integrator();
+    compute_forces(false, nullptr);
     const std::size_t n = size();
-    for (std::size_t i = 0; i < n; ++i) {
-        ax[i] = m_fx[i] * inv_m[i];
-        ay[i] = m_fy[i] * inv_m[i];
-        aw[i] = m_tq[i] * inv_I[i];
-        jx[i] = jy[i] = jw[i] = 0;
-    }
+    std::visit([&](auto& integ) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Grain& g = m_g[i];
+            integ.start(i, m_fx[i] * g.inv_m, m_fy[i] * g.inv_m, m_tq[i] * g.inv_I);
+        }
+    }, m_integ);
     double ke = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        ke += 0.5 * ((vx[i] * vx[i] + vy[i] * vy[i]) / inv_m[i] + w[i] * w[i] / inv_I[i]);
+    for (const Grain& g : m_g) ke += 0.5 * ((g.vx * g.vx + g.vy * g.vy) / g.inv_m + g.w * g.w / g.inv_I);
     obs.ke = ke;
     auto init_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
         if (c.mode == CellAxis::Mode::stress_mass) c.L2 = other.L * (sigma - c.target) / c.mass;
@@ -608,12 +658,27 @@ void System::initial_forces()
 
 void System::advance()
 {
-    const std::size_t n = size();
-    const double dt = p.dt, dt2h = 0.5 * dt * dt, dt3s = dt * dt * dt / 6.0;
-    const bool gear = p.integrator == Integrator::gear;
+    if (std::holds_alternative<GearPC3>(m_integ) != (p.integrator == Integrator::gear)) {
+        // A change of integrator: carry the accelerations over (Gear's j starts at zero).
+        Derivatives d = std::visit([](const auto& integ) { return integ.save(); }, m_integ);
+        std::fill(d.jx.begin(), d.jx.end(), 0.0);
+        std::fill(d.jy.begin(), d.jy.end(), 0.0);
+        std::fill(d.jw.begin(), d.jw.end(), 0.0);
+        if (p.integrator == Integrator::gear) m_integ = GearPC3{};
+        else m_integ = VelocityVerlet{};
+        std::visit([&](auto& integ) { integ.restore(std::move(d)); }, m_integ);
+    }
+    std::visit([&](auto& integ) { step_with(integ); }, m_integ);
+}
 
-    // Cell: predictor (Gear) or first half kick and drift (Verlet).
-    auto predict_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
+template <class Integ> void System::step_with(Integ& integ)
+{
+    const std::size_t n = size();
+    StepConstants k = step_constants(p.dt, 1.0, 1.0);
+    const double dt = k.dt;
+
+    // Cell: the protocol's law, or the integrator for an edge with a cell mass.
+    auto predict_axis = [&](CellAxis& c, double sigma) {
         switch (c.mode) {
         case CellAxis::Mode::fixed: break;
         case CellAxis::Mode::strain_rate:
@@ -621,80 +686,43 @@ void System::advance()
             c.L = c.L_ref * (1.0 - (c.e0 + static_cast<double>(step + 1 - c.step0) * c.de));
             c.L1 = -c.L_ref * c.de / dt;
             break;
-        case CellAxis::Mode::stress_mass:
-            if (gear) {
-                c.L += c.L1 * dt + c.L2 * dt2h + c.L3 * dt3s;
-                c.L1 += c.L2 * dt + c.L3 * dt2h;
-                c.L2 += c.L3 * dt;
-            } else {
-                c.L1 += 0.5 * dt * c.L2;
-                c.L += dt * c.L1;
-            }
-            break;
+        case CellAxis::Mode::stress_mass: Integ::predict_edge({c.L, c.L1, c.L2, c.L3}, k); break;
         case CellAxis::Mode::stress_rate: {
             double e = (c.target - sigma) / c.target;
             e = std::clamp(e, -1.0, 1.0);
             c.L1 = -c.gain * c.L * e;
             c.L += dt * c.L1;
-            (void)other;
             break;
         }
         }
     };
-    predict_axis(cx, cy, obs.sxx);
-    predict_axis(cy, cx, obs.syy);
-    const double Lx = cx.L, Ly = cy.L, ilx = 1.0 / Lx, ily = 1.0 / Ly;
+    predict_axis(cx, obs.sxx);
+    predict_axis(cy, obs.syy);
+    const double Lx = cx.L, Ly = cy.L;
+    k.ilx = 1.0 / Lx;
+    k.ily = 1.0 / Ly;
 
     double max_disp2 = 0;
     const long nl = static_cast<long>(n);
-    double *SX = sx.data(), *SY = sy.data(), *VX = vx.data(), *VY = vy.data(), *W = w.data();
-    double *AX = ax.data(), *AY = ay.data(), *AW = aw.data(), *JX = jx.data(), *JY = jy.data(), *JW = jw.data();
-    const double *BX = bsx.data(), *BY = bsy.data();
-    if (gear) {
+    Grain* G = m_g.data();
+    const double *BX = m_bsx.data(), *BY = m_bsy.data();
 #pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= parallel_threshold)
-        for (long i = 0; i < nl; ++i) {
-            SX[i] += (VX[i] * dt + AX[i] * dt2h + JX[i] * dt3s) * ilx;
-            SY[i] += (VY[i] * dt + AY[i] * dt2h + JY[i] * dt3s) * ily;
-            VX[i] += AX[i] * dt + JX[i] * dt2h;
-            VY[i] += AY[i] * dt + JY[i] * dt2h;
-            W[i] += AW[i] * dt + JW[i] * dt2h;
-            AX[i] += JX[i] * dt;
-            AY[i] += JY[i] * dt;
-            AW[i] += JW[i] * dt;
-            const double ux = (SX[i] - BX[i]) * Lx, uy = (SY[i] - BY[i]) * Ly;
-            max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
-        }
-    } else {
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= parallel_threshold)
-        for (long i = 0; i < nl; ++i) {
-            VX[i] += 0.5 * dt * AX[i];
-            VY[i] += 0.5 * dt * AY[i];
-            W[i] += 0.5 * dt * AW[i];
-            SX[i] += dt * VX[i] * ilx;
-            SY[i] += dt * VY[i] * ily;
-            const double ux = (SX[i] - BX[i]) * Lx, uy = (SY[i] - BY[i]) * Ly;
-            max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
-        }
+    for (long i = 0; i < nl; ++i) {
+        integ.predict(G[i], i, k);
+        const double ux = (G[i].sx - BX[i]) * Lx, uy = (G[i].sy - BY[i]) * Ly;
+        max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
     }
     check_rebuild(max_disp2);
-    compute_forces(gear ? 1 : 2);
+    compute_forces(true, [&integ, &k](Grain& g, std::size_t i, double gx, double gy, double gw) {
+        integ.correct(g, i, gx, gy, gw, k);
+    });
     const double ke = obs.ke;
-    const double cr = gear_c0 * dt2h, cv = gear_c1 * 0.5 * dt, cj = gear_c3 * 3.0 / dt;
 
     auto correct_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
         if (c.mode != CellAxis::Mode::stress_mass) return;
         // M L'' = L_other (sigma - target): the stress on the face times its length.
         const double acc = other.L * (sigma - c.target) / c.mass;
-        if (gear) {
-            const double d = acc - c.L2;
-            c.L += cr * d;
-            c.L1 += cv * d;
-            c.L2 = acc;
-            c.L3 += cj * d;
-        } else {
-            c.L2 = acc;
-            c.L1 += 0.5 * dt * acc;
-        }
+        Integ::correct_edge({c.L, c.L1, c.L2, c.L3}, acc, k);
     };
     // Both axes use the stresses of this evaluation; the y edge is corrected with the
     // x edge's predicted length (the predicted state is where the stress was measured).
@@ -706,11 +734,11 @@ void System::advance()
         std::size_t worst = 0;
         double vmax = -1;
         for (std::size_t i = 0; i < n; ++i) {
-            double v2 = vx[i] * vx[i] + vy[i] * vy[i];
+            double v2 = m_g[i].vx * m_g[i].vx + m_g[i].vy * m_g[i].vy;
             if (!(v2 <= vmax)) { vmax = v2; worst = i; }
             if (!std::isfinite(v2)) break;
         }
-        fail_instability("kinetic energy blew up (" + number(ke) + "), fastest grain " + std::to_string(id[worst]));
+        fail_instability("kinetic energy blew up (" + number(ke) + "), fastest grain " + std::to_string(m_id[worst]));
     }
     time += dt;
     ++step;

@@ -1,18 +1,19 @@
-// The DEM engine: frictional disks in a periodic deformable rectangular cell,
-// linear spring-dashpot contacts with an incremental Coulomb tangential spring,
-// Gear (3rd order) or velocity-Verlet integration, cell lists with a Verlet skin.
+// The DEM engine's driver: frictional disks in a periodic deformable rectangular cell,
+// the contact law of dem/contact.hpp, the integrators of dem/integrator.hpp, cell lists
+// with a Verlet skin.
 // Results are bit-identical for any number of OpenMP threads (see docs/dem.md).
 #pragma once
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/box.hpp"
+#include "dem/contact.hpp"
+#include "dem/integrator.hpp"
 #include "io/config.hpp"
 
 namespace gran::dem {
-
-enum class Integrator : std::uint32_t { gear = 0, verlet = 1 };
 
 /// Number of OpenMP threads used by the engine (results do not depend on it); t >= 1.
 void set_threads(int t);
@@ -34,9 +35,6 @@ struct Params {
     Integrator integrator = Integrator::gear;
     bool sort = true;           ///< spatially sort grains at each neighbour-list rebuild
 };
-
-/// Gear 3rd-order (4-value) predictor-corrector coefficients for second-order ODEs.
-inline constexpr double gear_c0 = 1.0 / 6.0, gear_c1 = 5.0 / 6.0, gear_c2 = 1.0, gear_c3 = 1.0 / 3.0;
 
 /// One edge of the cell and the law that drives it.
 struct CellAxis {
@@ -71,36 +69,46 @@ struct Observables {
     double sum_unbalanced = 0;               ///< sum over grains of |net force|
 };
 
-/// The whole simulation state, structure of arrays, in the engine's internal order
-/// (grains are reordered spatially; id[] keeps the identity).
+/// One grain as the driver stores it: the record the pair loop gathers (one cache line).
+struct alignas(64) Grain : Motion {
+    double a;      ///< radius
+    double inv_m;  ///< 1 / mass
+    double inv_I;  ///< 1 / moment of inertia
+};
+
+/// The engine's per-grain and per-pair arrays in the checkpoint's layout (internal order).
+struct SystemArrays {
+    std::vector<std::int64_t> id;
+    std::vector<std::int32_t> type, imx, imy;
+    std::vector<double> a, inv_m, inv_I, sx, sy, vx, vy, w;
+    Derivatives d;                          ///< the integrator's state (j = 0 for Verlet)
+    std::vector<double> bsx, bsy;           ///< reduced positions at the last neighbour-list build
+    double build_Lx = 1, build_Ly = 1;      ///< cell edges at the last build
+    std::vector<std::int32_t> pi, pj;       ///< half list i < j sorted by i
+    std::vector<double> pft;                ///< tangential spring force per pair
+    std::int64_t rebuilds = 0;
+};
+
+/// The driver: owns the grains (one record each, in the engine's internal order: grains
+/// are reordered spatially at every rebuild; ids() keeps the identity), the neighbour list
+/// with its contact history, the pair loop that calls the contact law (dem/contact.hpp) and
+/// the integrator (dem/integrator.hpp) it advances them with. Every derived quantity
+/// (masses from inverse masses, pair damping, index structures) is private and kept
+/// consistent by the setters.
 class System {
 public:
+    /// Parameters; k_n and zeta may change between steps (the pair damping follows);
+    /// a change of integrator takes effect at the next initial_forces() or advance()
+    /// (the accelerations carry over, Gear's third derivatives start at zero).
     Params p;
     double xlo = 0, ylo = 0;     ///< fixed lower corner of the cell
     CellAxis cx, cy;
     Box reference;               ///< strain origin
     std::int64_t step = 0;
     double time = 0;
-
-    // grains
-    std::vector<std::int64_t> id;
-    std::vector<std::int32_t> type, imx, imy;
-    std::vector<double> a, inv_m, inv_I;          ///< radius, 1/mass, 1/moment of inertia
-    std::vector<double> sx, sy;                   ///< reduced positions s = h^-1 (r - lo)
-    std::vector<double> vx, vy, w;                ///< fluctuating velocity and spin
-    std::vector<double> ax, ay, aw;               ///< accelerations (Gear: predicted/corrected; Verlet: last F/m)
-    std::vector<double> jx, jy, jw;               ///< third derivatives (Gear only)
-    std::vector<double> bsx, bsy;                 ///< reduced positions at the last neighbour-list build
-    double build_Lx = 1, build_Ly = 1;
-
-    // neighbour list: half list of pairs i < j sorted by i, with contact history
-    std::vector<std::int32_t> pi, pj;
-    std::vector<double> pft;                      ///< tangential spring force along t = (-n_y, n_x)
-
     Observables obs;
-    std::int64_t rebuilds = 0;
 
-    std::size_t size() const { return id.size(); }
+    std::size_t size() const { return m_id.size(); }
     Box box() const { return {xlo, xlo + cx.L, ylo, ylo + cy.L}; }
 
     /// Initialise from a configuration: velocities (if any) taken as fluctuating velocities,
@@ -120,30 +128,66 @@ public:
 
     /// Total momentum of the fluctuating velocities.
     void momentum(double& px, double& py) const;
-    double mass_of(std::size_t i) const { return 1.0 / inv_m[i]; }
+    double mass_of(std::size_t i) const { return m_mass[i]; }
+
+    /// Grains in internal order: reduced position, fluctuating velocity, spin, radius, 1/m, 1/I.
+    const std::vector<Grain>& grains() const { return m_g; }
+    const Grain& grain(std::size_t i) const { return m_g[i]; }
+    /// Set the position and velocity of grain i (internal order); takes effect at the next step.
+    void set_motion(std::size_t i, const Motion& q) { static_cast<Motion&>(m_g[i]) = q; }
+    /// Set 1/m and 1/I of grain i (for example 1e-300: an immovable grain); updates what derives from them.
+    void set_inverse_mass(std::size_t i, double inv_m, double inv_I);
+    const std::vector<std::int64_t>& ids() const { return m_id; }
+    /// Image counters (periodic crossings since the start), internal order.
+    const std::vector<std::int32_t>& image_x() const { return m_imx; }
+    const std::vector<std::int32_t>& image_y() const { return m_imy; }
+    std::int64_t rebuilds() const { return m_rebuilds; }
 
     /// Per-grain net force of the last evaluation (internal order).
     const std::vector<double>& force_x() const { return m_fx; }
     const std::vector<double>& force_y() const { return m_fy; }
     const std::vector<double>& torque() const { return m_tq; }
-    /// Per-pair force on pi[k] from pj[k] of the last evaluation, and its contact flag.
+    /// The neighbour list: pairs (pair_i()[k], pair_j()[k]), i < j, sorted by i, with the
+    /// tangential spring force along t = (-n_y, n_x) of each.
+    const std::vector<std::int32_t>& pair_i() const { return m_pi; }
+    const std::vector<std::int32_t>& pair_j() const { return m_pj; }
+    const std::vector<double>& pair_ft() const { return m_pft; }
+    /// Per-pair force on pair_i()[k] from pair_j()[k] of the last evaluation, and its contact
+    /// flag (1 contact, 2 sliding).
     const std::vector<double>& pair_fx() const { return m_pfx; }
     const std::vector<double>& pair_fy() const { return m_pfy; }
     const std::vector<std::uint8_t>& pair_flag() const { return m_pflag; }
 
-    /// Recompute derived per-pair index structures after pi/pj were set externally (checkpoint).
-    void index_pairs();
+    /// The arrays of the state (for checkpoints), and the inverse: takes them (with p,
+    /// the cell and obs already set), checks their sizes (throws Failure) and derives the rest.
+    SystemArrays save_arrays() const;
+    void restore_arrays(SystemArrays&& s);
 
 private:
-    /// stage 0: initial evaluation (no history increment, no integration);
-    /// 1: Gear corrector, 2: Verlet second half kick, fused with the per-grain accumulation.
-    void compute_forces(int stage);
+    template <class Integ> void step_with(Integ& integ);
+    /// Pair loop and per-grain sums; corr(i, g, fx, fy, t) applies the integrator's correction
+    /// in the same pass (a no-op for the initial evaluation, which adds no history).
+    template <class Corr> void compute_forces(bool advance_history, Corr&& corr);
+    void index_pairs();
+    void refresh_damping();
     void check_rebuild(double max_disp2);
     void fail_instability(const std::string& what) const;
+    void start_integrator();
 
+    std::vector<Grain> m_g;
+    std::vector<std::int64_t> m_id;
+    std::vector<std::int32_t> m_type, m_imx, m_imy;
+    std::variant<GearPC3, VelocityVerlet> m_integ;
+    std::vector<double> m_bsx, m_bsy;           ///< reduced positions at the last build
+    double m_build_Lx = 1, m_build_Ly = 1;
+    std::int64_t m_rebuilds = 0;
+
+    std::vector<std::int32_t> m_pi, m_pj;
+    std::vector<double> m_pft;                  ///< tangential spring force along t = (-n_y, n_x)
     std::vector<double> m_fx, m_fy, m_tq;       ///< net force and torque per grain
     std::vector<double> m_pfx, m_pfy;           ///< per-pair force on i
     std::vector<double> m_peta;                 ///< per-pair damping eta = 2 zeta sqrt(m_ij k_n)
+    double m_eta_k_n = -1, m_eta_zeta = -1;     ///< the parameters m_peta was computed with
     std::vector<double> m_mass, m_inertia;      ///< 1/inv_m, 1/inv_I (no divisions in the loops)
     std::vector<std::uint8_t> m_pflag;          ///< 1 contact, 2 sliding
     std::vector<std::int32_t> m_first;          ///< pairs with i as first: [m_first[i], m_first[i+1])

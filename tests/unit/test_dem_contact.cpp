@@ -30,7 +30,7 @@ io::Configuration two_disks(double L, double x1, double y1, double r1, double x2
 std::size_t at(const System& s, std::int64_t id)
 {
     for (std::size_t i = 0; i < s.size(); ++i)
-        if (s.id[i] == id) return i;
+        if (s.ids()[i] == id) return i;
     FAIL("no grain " << id);
     return 0;
 }
@@ -67,7 +67,7 @@ Collision collide(Integrator integ, double zeta, double dt_factor)
     }
     REQUIRE(done);
     const std::size_t i = at(s, 1), j = at(s, 2);
-    return {t_end - t_start, (s.vx[j] - s.vx[i]) / v0};
+    return {t_end - t_start, (s.grain(j).vx - s.grain(i).vx) / v0};
 }
 
 /// Analytic damped linear spring that stops when the force (not the overlap) vanishes.
@@ -142,8 +142,8 @@ TEST_CASE("a contact across the periodic boundary acts exactly like one inside t
             CHECK(a.force_x()[i] == Approx(b.force_x()[j]).epsilon(1e-9));
             CHECK(a.force_y()[i] == Approx(b.force_y()[j]).epsilon(1e-9));
             CHECK(a.torque()[i] == Approx(b.torque()[j]).epsilon(1e-9).margin(1e-14));
-            CHECK(a.vx[i] == Approx(b.vx[j]).epsilon(1e-9));
-            CHECK(a.w[i] == Approx(b.w[j]).epsilon(1e-9));
+            CHECK(a.grain(i).vx == Approx(b.grain(j).vx).epsilon(1e-9));
+            CHECK(a.grain(i).w == Approx(b.grain(j).w).epsilon(1e-9));
         }
         CHECK(a.obs.sxx == Approx(b.obs.sxx).epsilon(1e-9));
         CHECK(a.obs.sxy == Approx(b.obs.sxy).epsilon(1e-9));
@@ -170,7 +170,7 @@ TEST_CASE("under a purely affine deformation the damping and tangential forces f
         const double f_n = 1000 * (1 - r) - eta * v_n;
         const std::size_t i = at(s, 1);
         REQUIRE(s.pair_fx().size() == 1);
-        const double sign = s.pi[0] == static_cast<std::int32_t>(i) ? 1 : -1; // pair force is on pi
+        const double sign = s.pair_i()[0] == static_cast<std::int32_t>(i) ? 1 : -1; // pair force is on pi
         CHECK(sign * s.pair_fx()[0] == Approx(-f_n * nx).epsilon(1e-12));
         CHECK(sign * s.pair_fy()[0] == Approx(-f_n * ny).epsilon(1e-12));
     }
@@ -183,8 +183,7 @@ TEST_CASE("under a purely affine deformation the damping and tangential forces f
         s.p.integrator = Integrator::verlet;
         s.load(c);
         // Immovable grains: only the cell moves them (affinely).
-        for (auto& v : s.inv_m) v = 1e-300;
-        for (auto& v : s.inv_I) v = 1e-300;
+        for (std::size_t i = 0; i < s.size(); ++i) s.set_inverse_mass(i, 1e-300, 1e-300);
         s.cx.mode = CellAxis::Mode::strain_rate;
         s.cx.L_ref = L;
         s.cx.de = -ex * s.p.dt;
@@ -200,11 +199,11 @@ TEST_CASE("under a purely affine deformation the damping and tangential forces f
         const double v_t = -(erx * dx) * ny + (ery * dy) * nx;
         const double f_t = 1000 * v_t * s.p.dt; // k_t = k_n
         const double f_n = 1000 * (1 - r);
-        const double sign = s.id[s.pi[0]] == 1 ? 1 : -1;
+        const double sign = s.ids()[s.pair_i()[0]] == 1 ? 1 : -1;
         const double Fx = sign * s.pair_fx()[0], Fy = sign * s.pair_fy()[0];
         CHECK(Fx * (-ny) + Fy * nx == Approx(f_t).epsilon(1e-9));
         CHECK(-(Fx * nx + Fy * ny) == Approx(f_n).epsilon(1e-9));
-        CHECK(s.pft[0] == Approx(f_t).epsilon(1e-9));
+        CHECK(s.pair_ft()[0] == Approx(f_t).epsilon(1e-9));
     }
 }
 
@@ -220,16 +219,15 @@ TEST_CASE("a steadily sliding contact reaches the Coulomb limit and stays on it"
     s.p.integrator = Integrator::verlet;
     s.p.max_ke = 1e300;
     s.load(c);
-    for (auto& v : s.inv_m) v = 1e-12; // velocities stay as set (to 1e-16 per step)
-    for (auto& v : s.inv_I) v = 1e-12;
-    const double sign = s.id[s.pi[0]] == 1 ? 1 : -1;
+    for (std::size_t i = 0; i < s.size(); ++i) s.set_inverse_mass(i, 1e-12, 1e-12); // velocities stay as set (to 1e-16 per step)
+    const double sign = s.ids()[s.pair_i()[0]] == 1 ? 1 : -1;
     const std::size_t i1 = at(s, 1), i2 = at(s, 2);
     int steps_to_slide = -1;
     for (int k = 1; k <= 400; ++k) {
         s.advance();
         const double Fx = sign * s.pair_fx()[0], Fy = sign * s.pair_fy()[0];
         // actual normal from 1 to 2 (it turns slowly as 2 slides along +y), t = (-n_y, n_x)
-        const double dx = (s.sx[i2] - s.sx[i1]) * L, dy = (s.sy[i2] - s.sy[i1]) * L;
+        const double dx = (s.grain(i2).sx - s.grain(i1).sx) * L, dy = (s.grain(i2).sy - s.grain(i1).sy) * L;
         const double r = std::hypot(dx, dy), nx = dx / r, ny = dy / r;
         const double f_n = -(Fx * nx + Fy * ny), f_t = -Fx * ny + Fy * nx;
         if (steps_to_slide < 0 && (s.pair_flag()[0] & 2)) steps_to_slide = k;

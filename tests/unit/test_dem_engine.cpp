@@ -52,9 +52,11 @@ double total_energy(const System& s) { return s.obs.ke + s.obs.elastic; }
 /// Bitwise equality of the full state.
 bool same_state(const System& a, const System& b)
 {
-    return a.id == b.id && a.sx == b.sx && a.sy == b.sy && a.vx == b.vx && a.vy == b.vy && a.w == b.w &&
-           a.ax == b.ax && a.jx == b.jx && a.pi == b.pi && a.pj == b.pj && a.pft == b.pft && a.imx == b.imx &&
-           a.cx.L == b.cx.L && a.cx.L1 == b.cx.L1 && a.cy.L == b.cy.L && a.step == b.step && a.obs.sxx == b.obs.sxx;
+    const SystemArrays u = a.save_arrays(), v = b.save_arrays();
+    return u.id == v.id && u.sx == v.sx && u.sy == v.sy && u.vx == v.vx && u.vy == v.vy && u.w == v.w &&
+           u.d.ax == v.d.ax && u.d.jx == v.d.jx && u.d.jw == v.d.jw && u.pi == v.pi && u.pj == v.pj &&
+           u.pft == v.pft && u.imx == v.imx && u.bsx == v.bsx && a.cx.L == b.cx.L && a.cx.L1 == b.cx.L1 &&
+           a.cy.L == b.cy.L && a.step == b.step && a.obs.sxx == b.obs.sxx;
 }
 
 /// A loaded, compressed, frictional system driven like the biaxial test.
@@ -83,18 +85,18 @@ TEST_CASE("the cell list finds exactly the pairs a brute-force search finds", "[
     System s;
     s.load(moving_gas(2000, 5, 0.5, 0));
     std::set<std::pair<std::int64_t, std::int64_t>> found, brute;
-    for (std::size_t k = 0; k < s.pi.size(); ++k)
-        found.insert(std::minmax(s.id[s.pi[k]], s.id[s.pj[k]]));
+    for (std::size_t k = 0; k < s.pair_i().size(); ++k)
+        found.insert(std::minmax(s.ids()[s.pair_i()[k]], s.ids()[s.pair_j()[k]]));
     const double Lx = s.cx.L, Ly = s.cy.L;
     for (std::size_t i = 0; i < s.size(); ++i)
         for (std::size_t j = i + 1; j < s.size(); ++j) {
-            double dx = (s.sx[j] - s.sx[i]) * Lx, dy = (s.sy[j] - s.sy[i]) * Ly;
+            double dx = (s.grain(j).sx - s.grain(i).sx) * Lx, dy = (s.grain(j).sy - s.grain(i).sy) * Ly;
             dx -= Lx * std::nearbyint(dx / Lx);
             dy -= Ly * std::nearbyint(dy / Ly);
-            const double cut = s.a[i] + s.a[j] + s.p.skin;
-            if (dx * dx + dy * dy < cut * cut) brute.insert(std::minmax(s.id[i], s.id[j]));
+            const double cut = s.grain(i).a + s.grain(j).a + s.p.skin;
+            if (dx * dx + dy * dy < cut * cut) brute.insert(std::minmax(s.ids()[i], s.ids()[j]));
         }
-    CHECK(found.size() == s.pi.size()); // no pair listed twice
+    CHECK(found.size() == s.pair_i().size()); // no pair listed twice
     CHECK(found == brute);
 }
 
@@ -128,7 +130,7 @@ TEST_CASE("total momentum stays zero in a driven frictional system", "[dem][mome
     for (Integrator integ : {Integrator::verlet, Integrator::gear}) {
         System s = driven(integ, 800);
         double p_scale = 0;
-        for (std::size_t i = 0; i < s.size(); ++i) p_scale += std::hypot(s.vx[i], s.vy[i]) / s.inv_m[i];
+        for (std::size_t i = 0; i < s.size(); ++i) p_scale += std::hypot(s.grain(i).vx, s.grain(i).vy) / s.grain(i).inv_m;
         for (int k = 0; k < 3000; ++k) s.advance();
         double px, py;
         s.momentum(px, py);
@@ -192,7 +194,7 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
         System a = run(1), b = run(2), c = run(2), d = run(3);
         omp_set_num_threads(saved);
         INFO(integrator_name(integ));
-        CHECK(a.rebuilds > 2); // the run exercised rebuilds, sorting and history transfer
+        CHECK(a.rebuilds() > 2); // the run exercised rebuilds, sorting and history transfer
         CHECK(a.obs.contacts > 100);
         CHECK(same_state(a, b));
         CHECK(same_state(b, c));

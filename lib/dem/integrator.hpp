@@ -1,0 +1,182 @@
+// Time integrators of the DEM engine: third-order Gear predictor-corrector and
+// velocity Verlet. Each owns the derivatives it carries beyond position and velocity
+// (Gear: a, j; Verlet: the last a = F/m) and exposes the same small interface:
+//   coefficients(dt)           the constants of one step
+//   predict(g, i, k)           before the force evaluation (Gear predictor; Verlet half kick + drift)
+//   correct(g, i, ax, ay, aw)  with the new accelerations F/m (Gear corrector; Verlet half kick)
+//   predict_cell / correct_cell the same for a cell edge driven by a cell mass
+// The driver (System) owns the grains' positions and velocities in its own layout and
+// calls these inline per grain; the per-grain functions are header-inline for that.
+// The operation order of every update is part of the engine's bit-identity.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace gran::dem {
+
+enum class Integrator : std::uint32_t { gear = 0, verlet = 1 };
+
+/// Gear 3rd-order (4-value) predictor-corrector coefficients for second-order ODEs.
+inline constexpr double gear_c0 = 1.0 / 6.0, gear_c1 = 5.0 / 6.0, gear_c2 = 1.0, gear_c3 = 1.0 / 3.0;
+
+/// Position and velocity of one degree of freedom set: reduced position s = h^-1 (r - lo),
+/// fluctuating velocity and spin. The driver's per-grain record derives from it.
+struct Motion {
+    double sx, sy; ///< reduced position
+    double vx, vy; ///< fluctuating velocity (about the affine field)
+    double w;      ///< spin
+};
+
+/// Constants of one step (the cell's inverse edges at the new time map displacements to s).
+struct StepConstants {
+    double dt, dt2h, dt3s; ///< dt, dt^2/2, dt^3/6
+    double hdt;            ///< dt/2 (Verlet)
+    double cr, cv, cj;     ///< Gear corrector: c0 dt^2/2, c1 dt/2, c3 3/dt
+    double ilx, ily;       ///< 1/L_x, 1/L_y
+};
+
+inline StepConstants step_constants(double dt, double Lx, double Ly)
+{
+    StepConstants k;
+    k.dt = dt;
+    k.dt2h = 0.5 * dt * dt;
+    k.dt3s = dt * dt * dt / 6.0;
+    k.hdt = 0.5 * dt;
+    k.cr = gear_c0 * k.dt2h;
+    k.cv = gear_c1 * 0.5 * dt;
+    k.cj = gear_c3 * 3.0 / dt;
+    k.ilx = 1.0 / Lx;
+    k.ily = 1.0 / Ly;
+    return k;
+}
+
+/// Per-grain derivatives in the checkpoint's layout (a = d2 s/dt2 in real units, j = da/dt).
+struct Derivatives {
+    std::vector<double> ax, ay, aw, jx, jy, jw;
+};
+
+/// A cell edge L with its derivatives L1 = L', L2 = L'', L3 = L''' (the integrators' view of CellAxis).
+struct EdgeState {
+    double& L;
+    double& L1;
+    double& L2;
+    double& L3;
+};
+
+/// Third-order Gear predictor-corrector (4 values r, v, a, j):
+///   predictor  r += v dt + a dt^2/2 + j dt^3/6,  v += a dt + j dt^2/2,  a += j dt
+///   corrector  with Delta a = F/m - a_pred:  r += c0 (dt^2/2) Delta a,  v += c1 (dt/2) Delta a,
+///              a = F/m (c2 = 1),  j += c3 (3/dt) Delta a;   (c0, c1, c2, c3) = (1/6, 5/6, 1, 1/3).
+/// Spins likewise (no angle is kept).
+class GearPC3 {
+public:
+    static constexpr Integrator kind = Integrator::gear;
+
+    void resize(std::size_t n);
+    /// Start from accelerations F/m with zero third derivatives (or take a saved state).
+    void start(std::size_t i, double ax, double ay, double aw)
+    {
+        m_ax[i] = ax; m_ay[i] = ay; m_aw[i] = aw;
+        m_jx[i] = m_jy[i] = m_jw[i] = 0;
+    }
+    void restore(Derivatives&& d);
+    Derivatives save() const;
+    /// Reorder with the grains: new index k takes old order[k].
+    void permute(const std::vector<std::int32_t>& order);
+
+    void predict(Motion& g, std::size_t i, const StepConstants& k)
+    {
+        g.sx += (g.vx * k.dt + m_ax[i] * k.dt2h + m_jx[i] * k.dt3s) * k.ilx;
+        g.sy += (g.vy * k.dt + m_ay[i] * k.dt2h + m_jy[i] * k.dt3s) * k.ily;
+        g.vx += m_ax[i] * k.dt + m_jx[i] * k.dt2h;
+        g.vy += m_ay[i] * k.dt + m_jy[i] * k.dt2h;
+        g.w += m_aw[i] * k.dt + m_jw[i] * k.dt2h;
+        m_ax[i] += m_jx[i] * k.dt;
+        m_ay[i] += m_jy[i] * k.dt;
+        m_aw[i] += m_jw[i] * k.dt;
+    }
+    /// gx, gy, gw: the new accelerations F/m and torque/I.
+    void correct(Motion& g, std::size_t i, double gx, double gy, double gw, const StepConstants& k)
+    {
+        const double dx = gx - m_ax[i], dy = gy - m_ay[i], dw = gw - m_aw[i];
+        g.sx += k.cr * dx * k.ilx;
+        g.sy += k.cr * dy * k.ily;
+        g.vx += k.cv * dx;
+        g.vy += k.cv * dy;
+        g.w += k.cv * dw;
+        m_jx[i] += k.cj * dx;
+        m_jy[i] += k.cj * dy;
+        m_jw[i] += k.cj * dw;
+        m_ax[i] = gx;
+        m_ay[i] = gy;
+        m_aw[i] = gw;
+    }
+    static void predict_edge(EdgeState c, const StepConstants& k)
+    {
+        c.L += c.L1 * k.dt + c.L2 * k.dt2h + c.L3 * k.dt3s;
+        c.L1 += c.L2 * k.dt + c.L3 * k.dt2h;
+        c.L2 += c.L3 * k.dt;
+    }
+    static void correct_edge(EdgeState c, double acc, const StepConstants& k)
+    {
+        const double d = acc - c.L2;
+        c.L += k.cr * d;
+        c.L1 += k.cv * d;
+        c.L2 = acc;
+        c.L3 += k.cj * d;
+    }
+
+private:
+    std::vector<double> m_ax, m_ay, m_aw, m_jx, m_jy, m_jw;
+};
+
+/// Velocity Verlet: v += a dt/2; r += v dt; (forces, with the half-step velocities in the
+/// damping); a = F/m; v += a dt/2. Spins likewise.
+class VelocityVerlet {
+public:
+    static constexpr Integrator kind = Integrator::verlet;
+
+    void resize(std::size_t n);
+    void start(std::size_t i, double ax, double ay, double aw)
+    {
+        m_ax[i] = ax; m_ay[i] = ay; m_aw[i] = aw;
+    }
+    /// Takes a, ignores j (zero for a Verlet run).
+    void restore(Derivatives&& d);
+    /// a, and j = 0.
+    Derivatives save() const;
+    void permute(const std::vector<std::int32_t>& order);
+
+    void predict(Motion& g, std::size_t i, const StepConstants& k)
+    {
+        g.vx += k.hdt * m_ax[i];
+        g.vy += k.hdt * m_ay[i];
+        g.w += k.hdt * m_aw[i];
+        g.sx += k.dt * g.vx * k.ilx;
+        g.sy += k.dt * g.vy * k.ily;
+    }
+    void correct(Motion& g, std::size_t i, double gx, double gy, double gw, const StepConstants& k)
+    {
+        g.vx += k.hdt * gx;
+        g.vy += k.hdt * gy;
+        g.w += k.hdt * gw;
+        m_ax[i] = gx;
+        m_ay[i] = gy;
+        m_aw[i] = gw;
+    }
+    static void predict_edge(EdgeState c, const StepConstants& k)
+    {
+        c.L1 += k.hdt * c.L2;
+        c.L += k.dt * c.L1;
+    }
+    static void correct_edge(EdgeState c, double acc, const StepConstants& k)
+    {
+        c.L2 = acc;
+        c.L1 += k.hdt * acc;
+    }
+
+private:
+    std::vector<double> m_ax, m_ay, m_aw;
+};
+
+} // namespace gran::dem
