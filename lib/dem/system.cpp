@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -50,11 +51,17 @@ std::string number(double v)
 
 } // namespace
 
+namespace {
+bool adaptive_threads = true;
+}
+
 void set_threads(int t)
 {
     if (t < 1) throw UsageError("--threads must be at least 1");
     omp_set_num_threads(t);
 }
+
+void set_adaptive_threads(bool on) { adaptive_threads = on; }
 
 Integrator integrator_from_name(const std::string& name)
 {
@@ -102,6 +109,7 @@ void System::load(const io::Configuration& c)
     m_pi.clear();
     m_pj.clear();
     m_pft.clear();
+    m_nt = omp_get_max_threads();
     rebuild();
     initial_forces();
 }
@@ -326,7 +334,7 @@ void System::rebuild()
     };
     const long nl = static_cast<long>(n);
     const bool par = n >= parallel_threshold;
-#pragma omp parallel for schedule(static) if (par)
+#pragma omp parallel for schedule(static) num_threads(m_nt) if (par)
     for (long i = 0; i < nl; ++i) {
         std::int32_t c = 0;
         scan(i, [&](std::int32_t) { ++c; });
@@ -337,7 +345,7 @@ void System::rebuild()
     new_pi.resize(np);
     new_pj.resize(np);
     std::vector<double> new_ft(np, 0.0);
-#pragma omp parallel for schedule(static) if (par)
+#pragma omp parallel for schedule(static) num_threads(m_nt) if (par)
     for (long i = 0; i < nl; ++i) {
         std::int32_t k = count[i];
         scan(i, [&](std::int32_t j) { new_pj[k++] = j; });
@@ -430,7 +438,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     const double Lx = cx.L, Ly = cy.L;
     // Affine rate h' h^-1 of the cell: enters every relative velocity, across the boundary or not.
     const double ex = cx.L1 / Lx, ey = cy.L1 / Ly;
-    const LawParams law{p.k_n, p.k_n * p.kt_ratio, p.mu};
+    const double k_n = p.k_n, k_t = p.k_n * p.kt_ratio, mu = p.mu;
     const double dt = advance_history ? p.dt : 0.0;
     const double lim = p.max_overlap;
     const std::size_t nbp = (np + pair_block - 1) / pair_block, nbg = (n + grain_block - 1) / grain_block;
@@ -447,8 +455,11 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     const double* ETA = m_peta.data();
     const double *MM = m_mass.data(), *MI = m_inertia.data();
 
-#pragma omp parallel if (n >= parallel_threshold)
+#pragma omp parallel num_threads(m_nt) if (n >= parallel_threshold)
     {
+        // Built inside the region: a struct shared from outside is read through a pointer
+        // the vectoriser cannot prove loop-invariant, and the pair loop would stay scalar.
+        const LawParams law{k_n, k_t, mu};
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbp); ++b) {
             const std::size_t k0 = b * pair_block, k1 = std::min(np, k0 + pair_block);
@@ -633,6 +644,7 @@ void System::start_integrator()
 
 void System::initial_forces()
 {
+    m_nt = omp_get_max_threads();
     start_integrator();
     compute_forces(false, nullptr);
     const std::size_t n = size();
@@ -668,7 +680,19 @@ void System::advance()
         else m_integ = VelocityVerlet{};
         std::visit([&](auto& integ) { integ.restore(std::move(d)); }, m_integ);
     }
+    // Threads: all that were asked for, or (adaptive) whichever of one and all is faster
+    // right now, measured by the governor. The results do not depend on it.
+    const int max_threads = omp_get_max_threads();
+    const bool govern = adaptive_threads && max_threads > 1 && size() >= parallel_threshold;
+    if (govern) {
+        m_gov.set_max(max_threads);
+        m_nt = m_gov.threads();
+    } else {
+        m_nt = max_threads;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
     std::visit([&](auto& integ) { step_with(integ); }, m_integ);
+    if (govern) m_gov.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 template <class Integ> void System::step_with(Integ& integ)
@@ -706,7 +730,7 @@ template <class Integ> void System::step_with(Integ& integ)
     const long nl = static_cast<long>(n);
     Grain* G = m_g.data();
     const double *BX = m_bsx.data(), *BY = m_bsy.data();
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) num_threads(m_nt) if (n >= parallel_threshold)
     for (long i = 0; i < nl; ++i) {
         integ.predict(G[i], i, k);
         const double ux = (G[i].sx - BX[i]) * Lx, uy = (G[i].sy - BY[i]) * Ly;

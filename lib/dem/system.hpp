@@ -11,12 +11,16 @@
 #include "core/box.hpp"
 #include "dem/contact.hpp"
 #include "dem/integrator.hpp"
+#include "dem/threads.hpp"
 #include "io/config.hpp"
 
 namespace gran::dem {
 
 /// Number of OpenMP threads used by the engine (results do not depend on it); t >= 1.
 void set_threads(int t);
+/// On (the default): each System runs its steps on one thread or on all, whichever its
+/// ThreadGovernor measures to be faster (dem/threads.hpp); off: always on all.
+void set_adaptive_threads(bool on);
 
 /// Parse "gear" / "verlet"; throws UsageError.
 Integrator integrator_from_name(const std::string& name);
@@ -142,6 +146,8 @@ public:
     const std::vector<std::int32_t>& image_x() const { return m_imx; }
     const std::vector<std::int32_t>& image_y() const { return m_imy; }
     std::int64_t rebuilds() const { return m_rebuilds; }
+    /// The thread governor's record (steps on one thread, on all).
+    const ThreadGovernor& thread_governor() const { return m_gov; }
 
     /// Per-grain net force of the last evaluation (internal order).
     const std::vector<double>& force_x() const { return m_fx; }
@@ -195,6 +201,8 @@ private:
     std::vector<std::int32_t> m_second;
     double m_amax = 0, m_amin = 0;
     std::vector<double> m_block;                ///< per-block partial sums (fixed block size)
+    ThreadGovernor m_gov;
+    int m_nt = 1;                               ///< threads of the parallel loops in this step
 };
 
 } // namespace gran::dem

@@ -183,6 +183,7 @@ TEST_CASE("Gear and Verlet converge to each other as the time step shrinks", "[d
 
 TEST_CASE("results are bit-identical from run to run and for any number of threads", "[dem][determinism]")
 {
+    set_adaptive_threads(false); // every step on the threads asked for
     for (Integrator integ : {Integrator::gear, Integrator::verlet}) {
         const int saved = omp_get_max_threads();
         auto run = [&](int threads) {
@@ -200,6 +201,26 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
         CHECK(same_state(b, c));
         CHECK(same_state(a, d));
     }
+    set_adaptive_threads(true);
+}
+
+TEST_CASE("with adaptive threads the results are those of one thread whatever the governor chose", "[dem][determinism][threads]")
+{
+    const int saved = omp_get_max_threads();
+    auto run = [&](int threads, bool adaptive) {
+        omp_set_num_threads(threads);
+        set_adaptive_threads(adaptive);
+        System s = driven(Integrator::gear);
+        for (int k = 0; k < 400; ++k) s.advance();
+        return s;
+    };
+    System fixed1 = run(1, false), adaptive2 = run(2, true);
+    omp_set_num_threads(saved);
+    set_adaptive_threads(true);
+    // the governor probed one thread (48 steps), then two, before choosing
+    CHECK(adaptive2.thread_governor().steps_single() >= 48);
+    CHECK(adaptive2.thread_governor().steps_multi() >= 1);
+    CHECK(same_state(fixed1, adaptive2));
 }
 
 TEST_CASE("a run resumed from a checkpoint continues bit-identically", "[dem][checkpoint]")

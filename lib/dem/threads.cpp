@@ -1,0 +1,58 @@
+#include "dem/threads.hpp"
+
+#include <algorithm>
+
+namespace gran::dem {
+
+void ThreadGovernor::set_max(int t)
+{
+    if (t < 1) t = 1;
+    if (t == m_max) return;
+    m_max = t;
+    m_choice = t;
+    m_period = m_base_period;
+    m_phase = Phase::probe_one;
+    m_count = 0;
+    m_time_one = m_time_max = m_time_max_all = 0;
+}
+
+void ThreadGovernor::choose(int threads)
+{
+    m_choice = threads;
+    // One thread won: the machine is busy, probe less often; all won: the base stretch.
+    m_period = threads == 1 ? std::min(2 * m_period, m_max_period) : m_base_period;
+    m_phase = Phase::run;
+    m_count = 0;
+}
+
+void ThreadGovernor::record(double seconds)
+{
+    (threads() == 1 ? m_single : m_multi) += 1;
+    if (m_max == 1) return;
+    ++m_count;
+    switch (m_phase) {
+    case Phase::probe_one:
+        if (m_count > m_settle) m_time_one += seconds;
+        if (m_count == m_probe) {
+            m_phase = Phase::probe_max;
+            m_count = 0;
+            m_time_max = m_time_max_all = 0;
+        }
+        break;
+    case Phase::probe_max:
+        m_time_max_all += seconds;
+        if (m_count > m_settle) m_time_max += seconds;
+        if (m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1); // it cannot win
+        else if (m_count == m_probe) choose(m_max);
+        break;
+    case Phase::run:
+        if (m_count == m_period) {
+            m_phase = Phase::probe_one;
+            m_count = 0;
+            m_time_one = 0;
+        }
+        break;
+    }
+}
+
+} // namespace gran::dem

@@ -1,0 +1,47 @@
+// Thread count of the engine's parallel loops, chosen from measurement: results are
+// bit-identical for any thread count (docs/dem.md), so the engine may run a step on one
+// thread or on all of them, whichever is faster right now. On an idle machine that is
+// all of them; beside busy processes a thread that waits at a barrier for a descheduled
+// partner makes every step pay a scheduling delay, and one thread is faster.
+#pragma once
+#include <cstdint>
+
+namespace gran::dem {
+
+/// Probes one thread for a few steps, then all threads, and runs the faster for a
+/// stretch before probing again. A probe of all threads stops as soon as it cannot win
+/// (its time already exceeds the one-thread probe's), so a busy machine costs little;
+/// each time one thread wins the stretch doubles (up to max_period), so the probes
+/// become rare while the machine stays busy. Pure bookkeeping: the caller times the steps.
+class ThreadGovernor {
+public:
+    /// probe: steps per probe, the first `settle` of each not counted (threads waking up);
+    /// period: steps run with the winner before probing again.
+    explicit ThreadGovernor(int probe = 48, int settle = 4, int period = 2000, int max_period = 64000)
+        : m_probe(probe), m_settle(settle), m_base_period(period), m_max_period(max_period), m_period(period) {}
+
+    /// The most threads to use (>= 1); a change restarts the measurement.
+    void set_max(int t);
+    int max() const { return m_max; }
+    /// Threads for the coming step.
+    int threads() const { return m_phase == Phase::probe_one ? 1 : m_phase == Phase::run ? m_choice : m_max; }
+    /// The wall time of the step just done with threads().
+    void record(double seconds);
+    /// Steps run on one thread / on max() threads so far (for reports and tests).
+    std::int64_t steps_single() const { return m_single; }
+    std::int64_t steps_multi() const { return m_multi; }
+    /// Steps of the current stretch between probes.
+    int period() const { return m_period; }
+
+private:
+    enum class Phase { probe_one, probe_max, run };
+    void choose(int threads);
+    int m_probe, m_settle, m_base_period, m_max_period, m_period;
+    int m_max = 1, m_choice = 1;
+    Phase m_phase = Phase::probe_one;
+    int m_count = 0;
+    double m_time_one = 0, m_time_max = 0, m_time_max_all = 0;
+    std::int64_t m_single = 0, m_multi = 0;
+};
+
+} // namespace gran::dem

@@ -1,0 +1,66 @@
+// The thread governor (dem/threads.hpp): it picks the faster of one and all threads from
+// the step times it is given, cuts a losing probe short and probes less on a busy machine.
+#include <catch2/catch.hpp>
+
+#include "dem/threads.hpp"
+
+using namespace gran::dem;
+
+namespace {
+/// Feed `steps` steps whose time depends on the thread count the governor asked for.
+void feed(ThreadGovernor& g, int steps, double t_one, double t_all)
+{
+    for (int k = 0; k < steps; ++k) g.record(g.threads() == 1 ? t_one : t_all);
+}
+} // namespace
+
+TEST_CASE("the governor runs on all threads when they are faster", "[dem][threads]")
+{
+    ThreadGovernor g(10, 2, 100);
+    g.set_max(2);
+    CHECK(g.threads() == 1); // probing one thread first
+    feed(g, 10, 1.0, 0.5);
+    CHECK(g.threads() == 2); // then all
+    feed(g, 10, 1.0, 0.5);
+    CHECK(g.threads() == 2); // all won: a stretch of 100 steps on all
+    CHECK(g.period() == 100);
+    feed(g, 100, 1.0, 0.5);
+    CHECK(g.threads() == 1); // and the next probe
+    CHECK(g.steps_single() == 10);
+    CHECK(g.steps_multi() == 110);
+}
+
+TEST_CASE("on a busy machine the governor cuts the losing probe short and probes less often", "[dem][threads]")
+{
+    ThreadGovernor g(10, 2, 100, 400);
+    g.set_max(2);
+    feed(g, 10, 1.0, 3.0); // one thread: 8 counted seconds
+    // all threads 3x slower: 2 settling steps, then 3 + 3 + 3 > 8 after the 5th step
+    feed(g, 5, 1.0, 3.0);
+    CHECK(g.threads() == 1);
+    CHECK(g.steps_multi() == 5);
+    CHECK(g.period() == 200); // doubled
+    feed(g, 200 + 10 + 5, 1.0, 3.0);
+    CHECK(g.period() == 400);
+    feed(g, 400 + 10 + 5, 1.0, 3.0);
+    CHECK(g.period() == 400); // capped
+    CHECK(g.steps_multi() == 15);
+    // the machine became idle again: all threads win the next probe, back to the base stretch
+    feed(g, 400 + 10 + 10, 1.0, 0.5);
+    CHECK(g.threads() == 2);
+    CHECK(g.period() == 100);
+}
+
+TEST_CASE("a catastrophically slow start of the all-threads probe ends it", "[dem][threads]")
+{
+    ThreadGovernor g(10, 2, 100);
+    g.set_max(2);
+    feed(g, 10, 1.0, 1.0);
+    g.record(100.0); // a settling step that took a whole scheduling delay
+    CHECK(g.threads() == 1);
+    ThreadGovernor one;
+    one.set_max(1);
+    feed(one, 500, 1.0, 1.0);
+    CHECK(one.threads() == 1);
+    CHECK(one.steps_multi() == 0);
+}
