@@ -4,5 +4,14 @@ bench-md: tools
 	bash bench/md.sh $(BIN) build/bench bench/results/md.txt 3
 bench: bench-md
 
+# gran-biaxial against LAMMPS on the same packing (issue 12). Not part of `make bench`
+# nor of `make deps`: `make deps-bench` installs Debian's lammps first.
+.PHONY: bench-lammps deps-bench
+deps-bench:
+	@bash scripts/deps.sh --bench
+bench-lammps: tools
+	@command -v lmp >/dev/null || { echo "bench-lammps: lmp not found: run 'make deps-bench'" >&2; exit 1; }
+	bash bench/lammps.sh $(BIN) build/bench bench/results/lammps.txt 3
+
 # The engine's kernels need sqrt without errno handling to vectorise (results are unchanged).
 $(B)/lib/dem/%.o: CXXFLAGS_ALL += -fno-math-errno

@@ -21,6 +21,16 @@ missing() {
     echo "${m[@]:-}"
 }
 mode=${1:---check-or-install}
+if [ "$mode" = --bench ]; then
+    # Only for `make bench-lammps`: Debian's LAMMPS (binary lmp, GRANULAR package) and mpirun.
+    command -v lmp >/dev/null && command -v mpirun >/dev/null && exit 0
+    if [ "$(id -u)" = 0 ]; then
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends lammps openmpi-bin >&2
+    else
+        echo "deps: the LAMMPS benchmark needs: apt-get install lammps openmpi-bin" >&2; exit 1
+    fi
+    exit 0
+fi
 if [ "$mode" = --fuzz ]; then
     # Only for `make fuzz`: clang's libFuzzer and sanitizer runtimes.
     command -v clang++ >/dev/null && compgen -G "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null \
