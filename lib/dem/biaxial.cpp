@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -98,6 +99,15 @@ void write_index(const std::string& path, std::vector<IndexRow> rows, const std:
             os << "\n";
         }
     });
+}
+
+/// A duration for the progress line: "42 s", "12 min 5 s", "3 h 20 min".
+std::string duration_text(double seconds)
+{
+    const long s = std::lround(std::max(0.0, seconds));
+    if (s < 60) return std::to_string(s) + " s";
+    if (s < 3600) return std::to_string(s / 60) + " min " + std::to_string(s % 60) + " s";
+    return std::to_string(s / 3600) + " h " + std::to_string(s % 3600 / 60) + " min";
 }
 
 std::string join(const std::string& dir, const std::string& file)
@@ -294,6 +304,7 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
     auto t0 = std::chrono::steady_clock::now();
     auto last = t0;
     const std::int64_t step_begin = sys.step;
+    const double eps_begin = eps1();
     while (eps1() < out.until) {
         sys.advance();
         const double e = eps1();
@@ -328,11 +339,16 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
             if (now - last > std::chrono::milliseconds(500)) {
                 last = now;
                 const double secs = std::chrono::duration<double>(now - t0).count();
+                // Fraction of the way from the start of this run to --until; the time left
+                // assumes the rate so far (the strain per step is constant).
+                const double frac = out.until > eps_begin ? (e - eps_begin) / (out.until - eps_begin) : 1.0;
                 std::ostringstream line;
                 line.precision(4);
-                line << "step " << sys.step << "  eps1 " << e << "  tau " << (sys.obs.syy - st.sigma3) / st.sigma3
-                     << "  epsv " << e + eps2() << "  " << static_cast<double>(sys.step - step_begin) / secs
-                     << " steps/s";
+                line << "eps1 " << e << " of " << out.until << " (" << std::fixed << std::setprecision(1)
+                     << 100 * frac << "%)" << std::defaultfloat << std::setprecision(4) << "  left "
+                     << duration_text(frac > 0 ? secs * (1 - frac) / frac : 0) << "  tau "
+                     << (sys.obs.syy - st.sigma3) / st.sigma3 << "  epsv " << e + eps2() << "  "
+                     << static_cast<double>(sys.step - step_begin) / secs << " steps/s";
                 progress(line.str());
             }
         }

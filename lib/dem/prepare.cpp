@@ -120,8 +120,10 @@ PrepareResult prepare(const PrepareOptions& o, const std::function<void(const st
                 for (const Grain& g : s.grains()) area += M_PI * g.a * g.a;
                 std::ostringstream line;
                 line.precision(4);
+                // Each criterion against its tolerance: the run ends when all three are below.
                 line << "step " << steps << "  phi " << area / (s.cx.L * s.cy.L) << "  stress error " << serr
-                     << "  ke " << ke_ratio << "  force ratio " << f_ratio;
+                     << " (tol " << o.tol_stress << ")  ke " << ke_ratio << " (tol " << o.tol_ke
+                     << ")  unbalanced force " << f_ratio << " (tol " << o.tol_force << ")";
                 progress(line.str());
             }
         }
