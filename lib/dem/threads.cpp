@@ -16,6 +16,12 @@ void ThreadGovernor::set_max(int t)
     m_time_one = m_time_max = m_time_max_all = 0;
 }
 
+namespace {
+// All threads must beat one by this factor to be chosen: the probes are short and the
+// machine noisy, and on an idle machine all threads win by far more.
+constexpr double margin = 0.9;
+} // namespace
+
 void ThreadGovernor::choose(int threads)
 {
     m_choice = threads;
@@ -23,6 +29,7 @@ void ThreadGovernor::choose(int threads)
     m_period = threads == 1 ? std::min(2 * m_period, m_max_period) : m_base_period;
     m_phase = Phase::run;
     m_count = 0;
+    m_time_max = 0;
 }
 
 void ThreadGovernor::record(double seconds)
@@ -43,10 +50,19 @@ void ThreadGovernor::record(double seconds)
         m_time_max_all += seconds;
         if (m_count > m_settle) m_time_max += seconds;
         if (m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1); // it cannot win
-        else if (m_count == m_probe) choose(m_max);
+        else if (m_count == m_probe) choose(m_time_max < margin * m_time_one ? m_max : 1);
         break;
     case Phase::run:
-        if (m_count == m_period) {
+        if (m_choice > 1) {
+            // Watchdog: all threads must stay faster than the one-thread probe, window by window
+            // (the machine may get busy in the middle of a stretch).
+            m_time_max += seconds;
+            if (m_count % (m_probe - m_settle) == 0) {
+                if (m_time_max > m_time_one) m_count = m_period;
+                m_time_max = 0;
+            }
+        }
+        if (m_count >= m_period) {
             m_phase = Phase::probe_one;
             m_count = 0;
             m_time_one = 0;

@@ -11,8 +11,11 @@ namespace gran::dem {
 /// Probes one thread for a few steps, then all threads, and runs the faster for a
 /// stretch before probing again. A probe of all threads stops as soon as it cannot win
 /// (its time already exceeds the one-thread probe's), so a busy machine costs little;
-/// each time one thread wins the stretch doubles (up to max_period), so the probes
-/// become rare while the machine stays busy. Pure bookkeeping: the caller times the steps.
+/// all threads must beat one by 10 % to be chosen, and while they run each window of
+/// probe - settle steps must stay faster than the one-thread probe, or the governor
+/// probes again at once. Each time one thread wins the stretch doubles (up to
+/// max_period), so the probes become rare while the machine stays busy.
+/// Pure bookkeeping: the caller times the steps.
 class ThreadGovernor {
 public:
     /// probe: steps per probe, the first `settle` of each not counted (threads waking up);

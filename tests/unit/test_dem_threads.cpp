@@ -51,6 +51,21 @@ TEST_CASE("on a busy machine the governor cuts the losing probe short and probes
     CHECK(g.period() == 100);
 }
 
+TEST_CASE("while all threads run, a machine that gets busy sends the governor back to probing", "[dem][threads]")
+{
+    ThreadGovernor g(10, 2, 1000);
+    g.set_max(2);
+    feed(g, 20, 1.0, 0.5); // probes: all threads win
+    CHECK(g.threads() == 2);
+    feed(g, 40, 1.0, 0.5); // five windows of 8 steps, each faster than one thread (4 < 8)
+    CHECK(g.threads() == 2);
+    feed(g, 8, 1.0, 1.5); // one window slower than the one-thread probe (12 > 8)
+    CHECK(g.threads() == 1); // probing again long before the stretch of 1000 ends
+    // and all threads must win by 10 %: 0.95 of one thread is not enough
+    feed(g, 20, 1.0, 0.95);
+    CHECK(g.threads() == 1);
+}
+
 TEST_CASE("a catastrophically slow start of the all-threads probe ends it", "[dem][threads]")
 {
     ThreadGovernor g(10, 2, 100);
