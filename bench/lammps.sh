@@ -5,7 +5,8 @@
 # mu = 1, the same time step and neighbour skin. gran-biaxial runs its full biaxial step
 # (strain-controlled y, cell mass on x, Gear); LAMMPS runs its fastest setting for the
 # scene: a fixed periodic cell (no barostat), pair gran/hooke/history, fix nve/sphere disc.
-# One thread / process and two (LAMMPS's Debian build has no OpenMP package: MPI ranks).
+# One thread / process and two (the Debian build has no OPENMP package: two MPI ranks,
+# yielding when idle, as is best on a shared machine).
 # Rates are particle-steps per second: gran from the wall time minus a zero-step run,
 # LAMMPS from its "Loop time" (set-up excluded); medians of REPEATS.
 #   bench/lammps.sh BIN_DIR WORK_DIR OUT_FILE [REPEATS]
@@ -77,7 +78,7 @@ gran_wall() { # threads until
 lammps_loop() { # procs
     local log="$work/lammps.log"
     if [ "$1" = 1 ]; then lmp -in "$input" -log none -screen "$log" -nocite
-    else mpirun -np "$1" --bind-to none lmp -in "$input" -log none -screen "$log" -nocite; fi
+    else mpirun -np "$1" --bind-to none --mca mpi_yield_when_idle 1 lmp -in "$input" -log none -screen "$log" -nocite; fi
     awk '/^Loop time of/ { print $4 }' "$log"
 }
 until=$(awk -v s="$steps" -v p=$sps 'BEGIN { printf "%.12g", (s - 0.5) * p }')
@@ -91,7 +92,8 @@ version=$(sed -n 's/^Large-scale.*Simulator - //p' <<<"$help")
     echo "# dt $dt, k_n = k_t = $kn, mu 1, skin 0.1, $steps steps; medians of $reps; load average at the start: $load"
     echo "# LAMMPS: $version, Debian package lammps $(dpkg-query -W -f '${Version}' lammps 2>/dev/null || echo '?');"
     echo "#   $(grep '^Compiler:' <<<"$help"), $(grep '^MPI v' <<<"$help" | cut -d, -f1), no OPENMP/INTEL/KOKKOS package;"
-    echo "#   pair gran/hooke/history (gamma_n $gamma_n), neighbor 0.1 bin, fix nve/sphere disc + enforce2d"
+    echo "#   pair gran/hooke/history (gamma_n $gamma_n), neighbor 0.1 bin, fix nve/sphere disc + enforce2d;"
+    echo "#   two processes: mpirun -np 2 --bind-to none --mca mpi_yield_when_idle 1"
     echo "# gran: $("$bin/gran-biaxial" --version | head -1), built with the Makefile's release flags"
     echo "# code threads steps seconds particle_steps_per_s"
 } > "$tmp"
