@@ -429,6 +429,19 @@ void System::check_rebuild(double max_disp2)
     if (2 * std::sqrt(max_disp2) + (1 - lambda) * R >= p.skin * lambda) rebuild();
 }
 
+void System::refresh_forces()
+{
+    // The largest displacement since the build (a max: the same for any thread count).
+    const double Lx = cx.L, Ly = cy.L;
+    double max_disp2 = 0;
+    for (std::size_t i = 0; i < size(); ++i) {
+        const double ux = (m_g[i].sx - m_bsx[i]) * Lx, uy = (m_g[i].sy - m_bsy[i]) * Ly;
+        max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
+    }
+    check_rebuild(max_disp2);
+    initial_forces();
+}
+
 // ------------------------------------------------------------------ forces
 
 template <class Corr> void System::compute_forces(bool advance_history, Corr&& corr)

@@ -129,6 +129,9 @@ public:
     void initial_forces();
     /// Rebuild the neighbour list now (wrap, sort, search, carry history).
     void rebuild();
+    /// After positions or the cell lengths were changed from outside (a minimiser): rebuild the
+    /// neighbour list if the Verlet-skin criterion asks for it, then initial_forces().
+    void refresh_forces();
 
     /// Total momentum of the fluctuating velocities.
     void momentum(double& px, double& py) const;
@@ -139,6 +142,9 @@ public:
     const Grain& grain(std::size_t i) const { return m_g[i]; }
     /// Set the position and velocity of grain i (internal order); takes effect at the next step.
     void set_motion(std::size_t i, const Motion& q) { static_cast<Motion&>(m_g[i]) = q; }
+    /// The position and velocity of grain i, writable (for an outside algorithm such as a
+    /// minimiser; nothing is derived from them). A rebuild reorders the grains.
+    Motion& motion(std::size_t i) { return m_g[i]; }
     /// Set 1/m and 1/I of grain i (for example 1e-300: an immovable grain); updates what derives from them.
     void set_inverse_mass(std::size_t i, double inv_m, double inv_I);
     const std::vector<std::int64_t>& ids() const { return m_id; }
