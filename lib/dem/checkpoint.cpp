@@ -112,7 +112,7 @@ template <class IO, class O> void observables(IO& io, O& o)
 
 /// A reason (naming the field) why a decoded state cannot be run, or "" when it can.
 /// The same checks guard the writer, so no checkpoint that fails them is ever written.
-std::string state_problem(const System& s, const BiaxialState& b)
+std::string state_problem(const System& s, const SystemArrays& g, const BiaxialState& b)
 {
     auto field = [](const std::string& name, const std::string& what) {
         return "checkpoint field '" + name + "' " + what;
@@ -153,29 +153,29 @@ std::string state_problem(const System& s, const BiaxialState& b)
     if (s.step < 0 || s.step > max_step) return field("step", "is out of range (got " + std::to_string(s.step) + ")");
     if (s.cy.step0 < 0 || s.cy.step0 > s.step || s.cx.step0 < 0 || s.cx.step0 > s.step)
         return field("step0", "is out of range (negative or beyond the step counter)");
-    if (s.rebuilds < 0) return field("rebuilds", "is negative");
+    if (g.rebuilds < 0) return field("rebuilds", "is negative");
     if (!non_negative(s.time)) return field("time", "must be non-negative and finite");
-    if (!positive(s.build_Lx) || !positive(s.build_Ly)) return field("build_Lx/build_Ly", "must be positive and finite");
-    const std::size_t n = s.size();
+    if (!positive(g.build_Lx) || !positive(g.build_Ly)) return field("build_Lx/build_Ly", "must be positive and finite");
+    const std::size_t n = g.id.size();
     if (n == 0) return field("id", "holds no grains");
     std::unordered_set<std::int64_t> ids;
     ids.reserve(2 * n);
     for (std::size_t i = 0; i < n; ++i)
-        if (!ids.insert(s.id[i]).second) return field("id", "repeats grain " + std::to_string(s.id[i]));
-    const double dmax = 2 * *std::max_element(s.a.begin(), s.a.end());
+        if (!ids.insert(g.id[i]).second) return field("id", "repeats grain " + std::to_string(g.id[i]));
+    const double dmax = 2 * *std::max_element(g.a.begin(), g.a.end());
     if (!(dmax < s.cx.L && dmax < s.cy.L)) return field("a", "(radius) is not small against the cell");
     const std::pair<const char*, const std::vector<double>*> arrays[] = {
-        {"a", &s.a},   {"inv_m", &s.inv_m}, {"inv_I", &s.inv_I}, {"sx", &s.sx}, {"sy", &s.sy}, {"vx", &s.vx},
-        {"vy", &s.vy}, {"w", &s.w},         {"ax", &s.ax},       {"ay", &s.ay}, {"aw", &s.aw}, {"jx", &s.jx},
-        {"jy", &s.jy}, {"jw", &s.jw},       {"bsx", &s.bsx},     {"bsy", &s.bsy}};
+        {"a", &g.a},   {"inv_m", &g.inv_m}, {"inv_I", &g.inv_I}, {"sx", &g.sx}, {"sy", &g.sy}, {"vx", &g.vx},
+        {"vy", &g.vy}, {"w", &g.w},         {"ax", &g.d.ax},       {"ay", &g.d.ay}, {"aw", &g.d.aw}, {"jx", &g.d.jx},
+        {"jy", &g.d.jy}, {"jw", &g.d.jw},       {"bsx", &g.bsx},     {"bsy", &g.bsy}};
     for (const auto& [name, v] : arrays) {
-        const bool must_be_positive = v == &s.a || v == &s.inv_m || v == &s.inv_I;
+        const bool must_be_positive = v == &g.a || v == &g.inv_m || v == &g.inv_I;
         // Reduced positions are wrapped into [0, 1) at each rebuild and drift by at most
         // half the skin between rebuilds; the build positions are exactly wrapped.
-        const bool reduced = v == &s.sx || v == &s.sy, built = v == &s.bsx || v == &s.bsy;
+        const bool reduced = v == &g.sx || v == &g.sy, built = v == &g.bsx || v == &g.bsy;
         for (std::size_t i = 0; i < n; ++i) {
             const double x = (*v)[i];
-            const std::string at = " (entry " + std::to_string(i) + ", grain " + std::to_string(s.id[i]) + ")";
+            const std::string at = " (entry " + std::to_string(i) + ", grain " + std::to_string(g.id[i]) + ")";
             if (!finite(x)) return field(name, "is not finite" + at);
             if (must_be_positive && !(x > 0)) return field(name, "must be positive" + at);
             if (reduced && !(x >= -1 && x <= 2)) return field(name, "(reduced coordinate) is outside the cell" + at);
@@ -187,27 +187,27 @@ std::string state_problem(const System& s, const BiaxialState& b)
     // coordinate beyond any image counter before the instability checks run).
     const double dt = p.dt, dt2h = 0.5 * dt * dt, dt3s = dt * dt * dt / 6;
     for (std::size_t i = 0; i < n; ++i) {
-        const double mx = std::abs(s.vx[i]) * dt + std::abs(s.ax[i]) * dt2h + std::abs(s.jx[i]) * dt3s;
-        const double my = std::abs(s.vy[i]) * dt + std::abs(s.ay[i]) * dt2h + std::abs(s.jy[i]) * dt3s;
+        const double mx = std::abs(g.vx[i]) * dt + std::abs(g.d.ax[i]) * dt2h + std::abs(g.d.jx[i]) * dt3s;
+        const double my = std::abs(g.vy[i]) * dt + std::abs(g.d.ay[i]) * dt2h + std::abs(g.d.jy[i]) * dt3s;
         if (!(mx <= 0.1 * s.cx.L && my <= 0.1 * s.cy.L))
             return field(mx <= 0.1 * s.cx.L ? "vy/ay/jy" : "vx/ax/jx",
-                         "would move grain " + std::to_string(s.id[i]) + " by more than a tenth of the cell in one step");
+                         "would move grain " + std::to_string(g.id[i]) + " by more than a tenth of the cell in one step");
     }
     const double dL = std::abs(s.cx.L1) * dt + std::abs(s.cx.L2) * dt2h + std::abs(s.cx.L3) * dt3s;
     if (!(dL <= 0.01 * s.cx.L)) return field("cx.L1/L2/L3", "would change the cell by more than 1 % in one step");
     // Image counters leave room for the wrap of the next rebuild.
     constexpr std::int32_t max_image = std::numeric_limits<std::int32_t>::max() - 2;
     for (std::size_t i = 0; i < n; ++i)
-        if (s.imx[i] < -max_image || s.imx[i] > max_image || s.imy[i] < -max_image || s.imy[i] > max_image)
-            return field("imx/imy", "(image counter) is out of range (grain " + std::to_string(s.id[i]) + ")");
-    for (std::size_t k = 0; k < s.pft.size(); ++k)
-        if (!finite(s.pft[k])) return field("pft", "(tangential force) is not finite (pair " + std::to_string(k) + ")");
+        if (g.imx[i] < -max_image || g.imx[i] > max_image || g.imy[i] < -max_image || g.imy[i] > max_image)
+            return field("imx/imy", "(image counter) is out of range (grain " + std::to_string(g.id[i]) + ")");
+    for (std::size_t k = 0; k < g.pft.size(); ++k)
+        if (!finite(g.pft[k])) return field("pft", "(tangential force) is not finite (pair " + std::to_string(k) + ")");
     const Observables& o = s.obs;
     for (auto [name, v] : {std::pair{"obs.sxx", o.sxx}, {"obs.syy", o.syy}, {"obs.sxy", o.sxy}, {"obs.sxx_c", o.sxx_c},
                            {"obs.syy_c", o.syy_c}, {"obs.sxy_c", o.sxy_c}, {"obs.ke", o.ke}, {"obs.elastic", o.elastic},
                            {"obs.sum_fn", o.sum_fn}, {"obs.sum_unbalanced", o.sum_unbalanced}})
         if (!finite(v)) return field(name, "is not finite");
-    const auto np = static_cast<std::int64_t>(s.pi.size());
+    const auto np = static_cast<std::int64_t>(g.pi.size());
     if (o.contacts < 0 || o.contacts > np || o.sliding < 0 || o.sliding > o.contacts)
         return field("obs.contacts/obs.sliding", "is out of range");
     for (auto [name, v] : {std::pair{"inertial", b.inertial}, {"sigma3", b.sigma3}})
@@ -236,7 +236,8 @@ bool is_checkpoint(std::string_view data) { return data.substr(0, 8) == checkpoi
 
 std::string encode_checkpoint(const System& s, const BiaxialState& b)
 {
-    const std::string problem = state_problem(s, b);
+    const SystemArrays g = s.save_arrays();
+    const std::string problem = state_problem(s, g, b);
     if (!problem.empty()) throw Failure("refusing to write a checkpoint: " + problem);
     Writer w;
     PutAdapter io{w};
@@ -251,15 +252,15 @@ std::string encode_checkpoint(const System& s, const BiaxialState& b)
     for (double v : {s.reference.xlo, s.reference.xhi, s.reference.ylo, s.reference.yhi}) w.put(v);
     w.put(s.step); w.put(s.time);
     w.put(static_cast<std::uint64_t>(s.size()));
-    w.put(static_cast<std::uint64_t>(s.pi.size()));
-    w.vec(s.id); w.vec(s.type); w.vec(s.imx); w.vec(s.imy);
-    for (const auto* v : {&s.a, &s.inv_m, &s.inv_I, &s.sx, &s.sy, &s.vx, &s.vy, &s.w, &s.ax, &s.ay, &s.aw,
-                          &s.jx, &s.jy, &s.jw, &s.bsx, &s.bsy})
+    w.put(static_cast<std::uint64_t>(g.pi.size()));
+    w.vec(g.id); w.vec(g.type); w.vec(g.imx); w.vec(g.imy);
+    for (const auto* v : {&g.a, &g.inv_m, &g.inv_I, &g.sx, &g.sy, &g.vx, &g.vy, &g.w, &g.d.ax, &g.d.ay, &g.d.aw,
+                          &g.d.jx, &g.d.jy, &g.d.jw, &g.bsx, &g.bsy})
         w.vec(*v);
-    w.put(s.build_Lx); w.put(s.build_Ly);
-    w.vec(s.pi); w.vec(s.pj); w.vec(s.pft);
+    w.put(g.build_Lx); w.put(g.build_Ly);
+    w.vec(g.pi); w.vec(g.pj); w.vec(g.pft);
     observables(io, s.obs);
-    w.put(s.rebuilds);
+    w.put(g.rebuilds);
     // protocol
     w.put(b.inertial); w.put(b.sigma3); w.put(b.strain_rate);
     w.put(static_cast<std::uint64_t>(b.rows.size()));
@@ -310,14 +311,15 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
     r.get(n);
     r.get(np);
     if (n > data.size() || np > data.size()) r.fail("checkpoint counts exceed the file size");
-    r.vec(s.id, n); r.vec(s.type, n); r.vec(s.imx, n); r.vec(s.imy, n);
-    for (auto* v : {&s.a, &s.inv_m, &s.inv_I, &s.sx, &s.sy, &s.vx, &s.vy, &s.w, &s.ax, &s.ay, &s.aw, &s.jx,
-                    &s.jy, &s.jw, &s.bsx, &s.bsy})
+    SystemArrays g;
+    r.vec(g.id, n); r.vec(g.type, n); r.vec(g.imx, n); r.vec(g.imy, n);
+    for (auto* v : {&g.a, &g.inv_m, &g.inv_I, &g.sx, &g.sy, &g.vx, &g.vy, &g.w, &g.d.ax, &g.d.ay, &g.d.aw, &g.d.jx,
+                    &g.d.jy, &g.d.jw, &g.bsx, &g.bsy})
         r.vec(*v, n);
-    r.get(s.build_Lx); r.get(s.build_Ly);
-    r.vec(s.pi, np); r.vec(s.pj, np); r.vec(s.pft, np);
+    r.get(g.build_Lx); r.get(g.build_Ly);
+    r.vec(g.pi, np); r.vec(g.pj, np); r.vec(g.pft, np);
     observables(io, s.obs);
-    r.get(s.rebuilds);
+    r.get(g.rebuilds);
     r.get(b.inertial); r.get(b.sigma3); r.get(b.strain_rate);
     std::uint64_t nrows;
     r.get(nrows);
@@ -340,13 +342,13 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
     if (r.pos != r.d.size()) r.fail("trailing bytes in checkpoint");
     // Neighbour pairs: indices in range, i < j, sorted by the first index.
     for (std::uint64_t k = 0; k < np; ++k) {
-        if (s.pi[k] < 0 || s.pj[k] < 0 || static_cast<std::uint64_t>(s.pi[k]) >= n ||
-            static_cast<std::uint64_t>(s.pj[k]) >= n || s.pi[k] >= s.pj[k] || (k && s.pi[k] < s.pi[k - 1]))
+        if (g.pi[k] < 0 || g.pj[k] < 0 || static_cast<std::uint64_t>(g.pi[k]) >= n ||
+            static_cast<std::uint64_t>(g.pj[k]) >= n || g.pi[k] >= g.pj[k] || (k && g.pi[k] < g.pi[k - 1]))
             r.fail("checkpoint neighbour list is inconsistent");
     }
-    const std::string problem = state_problem(s, b);
+    const std::string problem = state_problem(s, g, b);
     if (!problem.empty()) r.fail(problem);
-    s.index_pairs();
+    s.restore_arrays(std::move(g));
 }
 
 } // namespace gran::dem

@@ -30,18 +30,19 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
 {
     if (s.p.mu != 0 || s.p.zeta != 0) throw Failure("the FIRE minimiser needs mu = 0 and no damping");
     const std::size_t n = s.size();
-    // The grains' FIRE velocities live in the engine's vx, vy: the neighbour-list rebuild
+    // The grains' FIRE velocities live in the engine's velocities: the neighbour-list rebuild
     // permutes them with the grains, and with zeta = 0 and mu = 0 they do not enter the forces.
-    std::fill(s.vx.begin(), s.vx.end(), 0.0);
-    std::fill(s.vy.begin(), s.vy.end(), 0.0);
-    std::fill(s.w.begin(), s.w.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        Motion& q = s.motion(i);
+        q.vx = q.vy = q.w = 0;
+    }
     s.cx.L1 = s.cy.L1 = 0;
     s.refresh_forces();
 
     double a_min = INFINITY, a_max = 0;
-    for (double r : s.a) {
-        a_min = std::min(a_min, r);
-        a_max = std::max(a_max, r);
+    for (const Grain& g : s.grains()) {
+        a_min = std::min(a_min, g.a);
+        a_max = std::max(a_max, g.a);
     }
     const double t0 = std::sqrt(1.0 / s.p.k_n); // sqrt(m / k_n), m = 1
     const double step_limit = p.max_step * 2 * a_min, d_max = 2 * a_max;
@@ -51,22 +52,23 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
     double alpha = p.alpha_start;
     double Vx = 0, Vy = 0; // cell-length velocities
     std::int64_t n_pos = 0;
-    // A rebuild permutes (and reallocates) the grain arrays: pointers are taken afresh after each.
-    double* vx = nullptr;
-    double* vy = nullptr;
+    // A rebuild permutes the grains: their records are looked up afresh by index each time.
+    auto vx = [&](std::size_t i) -> double& { return s.motion(i).vx; };
+    auto vy = [&](std::size_t i) -> double& { return s.motion(i).vy; };
 
     // Move every degree of freedom by tau times its velocity, tau capped so that nothing moves
     // farther than step_limit (a grain, or a contact under the cell's affine strain).
     auto move = [&](double tau) {
         double vmax2 = 0;
-        for (std::size_t i = 0; i < n; ++i) vmax2 = std::max(vmax2, vx[i] * vx[i] + vy[i] * vy[i]);
+        for (std::size_t i = 0; i < n; ++i) vmax2 = std::max(vmax2, vx(i) * vx(i) + vy(i) * vy(i));
         const double largest = std::abs(tau) * std::max({std::sqrt(vmax2), std::abs(Vx) / s.cx.L * d_max,
                                                          std::abs(Vy) / s.cy.L * d_max});
         if (largest > step_limit) tau *= step_limit / largest;
         const double ilx = tau / s.cx.L, ily = tau / s.cy.L;
         for (std::size_t i = 0; i < n; ++i) {
-            s.sx[i] += vx[i] * ilx;
-            s.sy[i] += vy[i] * ily;
+            Motion& q = s.motion(i);
+            q.sx += q.vx * ilx;
+            q.sy += q.vy * ily;
         }
         s.cx.L += tau * Vx;
         s.cy.L += tau * Vy;
@@ -88,8 +90,6 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
               << goal.tol_force << "); raise --max-iterations or loosen the tolerances";
             throw Failure(m.str());
         }
-        vx = s.vx.data();
-        vy = s.vy.data();
         const double* F_x = s.force_x().data();
         const double* F_y = s.force_y().data();
         // Generalised forces on the cell lengths: -dH/dL_a = L_b (sigma_aa - sigma3).
@@ -98,7 +98,7 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
 
         // Power P = F . v (serial sums: the same for any thread count).
         double P = Gx * Vx + Gy * Vy;
-        for (std::size_t i = 0; i < n; ++i) P += F_x[i] * vx[i] + F_y[i] * vy[i];
+        for (std::size_t i = 0; i < n; ++i) P += F_x[i] * vx(i) + F_y[i] * vy(i);
         if (P > 0) {
             if (++n_pos > p.n_delay) {
                 dt = std::min(dt * p.f_inc, dt_max);
@@ -111,8 +111,7 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
                 alpha = p.alpha_start;
             }
             move(-0.5 * dt); // FIRE 2.0: back off half a step, then stop
-            std::fill(s.vx.begin(), s.vx.end(), 0.0);
-            std::fill(s.vy.begin(), s.vy.end(), 0.0);
+            for (std::size_t i = 0; i < n; ++i) vx(i) = vy(i) = 0;
             Vx = Vy = 0;
         }
         // Semi-implicit Euler: v += dt F / m, then mix v towards F (mass-weighted norms,
@@ -121,9 +120,9 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
         Vx += dt * Gx / M;
         Vy += dt * Gy / M;
         for (std::size_t i = 0; i < n; ++i) {
-            vx[i] += dt * F_x[i];
-            vy[i] += dt * F_y[i];
-            v2 += vx[i] * vx[i] + vy[i] * vy[i];
+            vx(i) += dt * F_x[i];
+            vy(i) += dt * F_y[i];
+            v2 += vx(i) * vx(i) + vy(i) * vy(i);
             f2 += F_x[i] * F_x[i] + F_y[i] * F_y[i];
         }
         v2 += M * (Vx * Vx + Vy * Vy);
@@ -131,8 +130,8 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
         if (f2 > 0) {
             const double c = alpha * std::sqrt(v2 / f2);
             for (std::size_t i = 0; i < n; ++i) {
-                vx[i] = (1 - alpha) * vx[i] + c * F_x[i];
-                vy[i] = (1 - alpha) * vy[i] + c * F_y[i];
+                vx(i) = (1 - alpha) * vx(i) + c * F_x[i];
+                vy(i) = (1 - alpha) * vy(i) + c * F_y[i];
             }
             Vx = (1 - alpha) * Vx + c * Gx / M;
             Vy = (1 - alpha) * Vy + c * Gy / M;
@@ -140,8 +139,7 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
         move(dt);
         s.refresh_forces();
     }
-    std::fill(s.vx.begin(), s.vx.end(), 0.0);
-    std::fill(s.vy.begin(), s.vy.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) vx(i) = vy(i) = 0;
     s.refresh_forces();
     return st;
 }

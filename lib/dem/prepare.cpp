@@ -90,7 +90,7 @@ namespace {
 double grain_area(const System& s)
 {
     double area = 0;
-    for (double r : s.a) area += M_PI * r * r;
+    for (const Grain& g : s.grains()) area += M_PI * g.a * g.a;
     return area;
 }
 
@@ -135,8 +135,10 @@ void prepare_md(System& s, const PrepareOptions& o, double dmean, PrepareResult&
         if (progress && throttle.due()) {
             std::ostringstream line;
             line.precision(4);
+            // Each criterion against its tolerance: the run ends when all three are below.
             line << "step " << steps << "  phi " << grain_area(s) / (s.cx.L * s.cy.L) << "  stress error " << serr
-                 << "  ke " << ke_ratio << "  force ratio " << f_ratio;
+                 << " (tol " << o.tol_stress << ")  ke " << ke_ratio << " (tol " << o.tol_ke << ")  force ratio "
+                 << f_ratio << " (tol " << o.tol_force << ")";
             progress(line.str());
         }
         if (steps >= o.max_steps) {
