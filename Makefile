@@ -95,9 +95,11 @@ $(ARCHIVE): $(LIB_OBJ) $(B)/lib-objects.list
 	@mkdir -p $(@D)
 	rm -f $@ && ar rcs $@ $(LIB_OBJ)
 
+# Linked beside the tool, then renamed over it: a pipeline still running while the
+# tools are rebuilt never starts a half-written binary.
 $(BIN)/%: $(B)/tools/%.o $(ARCHIVE)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_ALL) $< $(ARCHIVE) $(LDLIBS_ALL) -o $@
+	$(CXX) $(CXXFLAGS_ALL) $< $(ARCHIVE) $(LDLIBS_ALL) -o $@.tmp.$$$$ && mv -f $@.tmp.$$$$ $@
 
 # Benchmark programs: one bench/NAME.cpp each, linked against the archive.
 $(B)/bench/%: $(B)/bench/%.o $(ARCHIVE)

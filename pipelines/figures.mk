@@ -15,8 +15,18 @@
 
 SCALE ?= quick
 LAUNCH ?=
-PIPE_OUT ?= out/$(SCALE)
-PIPE_FIG ?= figures/$(SCALE)
+# A variant scale changes one choice of a base scale: BASE_PARAM_VALUE, for example
+# sys_inertial_2e-4 (make sweep, make systematics, make fss name them; see below).
+P_SCALE_WORDS := $(subst _, ,$(SCALE))
+P_BASE := $(firstword $(P_SCALE_WORDS))
+P_VPARAM := $(word 2,$(P_SCALE_WORDS))
+P_VVALUE := $(word 3,$(P_SCALE_WORDS))
+# OUT_ROOT, FIG_ROOT: where every scale's output and shipped figures go (the tests
+# move them to a temporary folder; PIPE_OUT and PIPE_FIG name one scale's alone).
+OUT_ROOT ?= out
+FIG_ROOT ?= figures
+PIPE_OUT ?= $(OUT_ROOT)/$(SCALE)
+PIPE_FIG ?= $(if $(P_VPARAM),$(OUT_ROOT)/$(SCALE)/figures,$(FIG_ROOT)/$(SCALE))
 
 # Scale parameters. Everything that changes results is set here per scale, and
 # the scale names the output folders; make a new scale rather than overriding one.
@@ -50,7 +60,7 @@ PIPE_FIG ?= figures/$(SCALE)
 #                        (empty: gran-biaxial's defaults)
 #   P_PREP               extra gran-prepare options
 #   P_SAMPLE_DIR         where the prepared samples go (scales may share them)
-ifneq ($(filter $(SCALE),paper paper1),)
+ifneq ($(filter $(P_BASE),paper paper1 sys),)
 P_I := 5e-5
 P_EPS := 0.015
 P_CURVE_EVERY := 5e-5
@@ -70,16 +80,22 @@ P_PREP := --method fire
 P_N := 10000
 P_MAP_LEVEL := 5
 P_THREADS := 1
-ifeq ($(SCALE),paper)
+ifeq ($(P_BASE),paper)
 P_NSAMP := 50
 P_BIG_N := 45000
 P_BIG_MAP_LEVEL := 6
+else ifeq ($(P_BASE),sys)
+# sys: the paper's physics on 16 samples, the base of make systematics, sweep, fss
+# (pipelines/studies.mk); its own figures stay under out/.
+P_NSAMP := 16
+P_BIG_MAP_LEVEL := 5
+PIPE_FIG := $(OUT_ROOT)/$(SCALE)/figures
 else
 # paper1: one paper-scale sample through both passes (timing the study on a machine).
 P_NSAMP := 1
 P_BIG_MAP_LEVEL := 5
 endif
-else ifeq ($(SCALE),tiny)
+else ifeq ($(P_BASE),tiny)
 # The end-to-end test (pipelines/test.mk): seconds, not physics.
 P_NSAMP := 2
 P_N := 300
@@ -97,7 +113,7 @@ P_MAP_LEVEL := 3
 P_BIG_MAP_LEVEL := 3
 P_FIG3_EPS := 2e-3
 P_THREADS := 1
-else ifeq ($(SCALE),quick)
+else ifeq ($(P_BASE),quick)
 P_NSAMP := 5
 P_N := 1000
 P_I := 1e-4
@@ -112,7 +128,7 @@ P_BIG_MAP_LEVEL := 4
 P_THREADS := 1
 P_INTEGRATOR := verlet
 P_DT := 0.3
-else ifneq ($(filter acc-%,$(SCALE)),)
+else ifneq ($(filter acc-%,$(P_BASE)),)
 # The exponent accuracy benchmark (make bench-accuracy-exponents): SCALE=acc-INTEGRATOR-C
 # runs the paper's physics on 16 samples of 2 500 grains (shared by every setting)
 # with that integrator and time-step factor; its figures stay under out/.
@@ -130,14 +146,18 @@ P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
 P_MAP_LEVEL := 4
 P_BIG_MAP_LEVEL := 4
 P_THREADS := 1
-P_INTEGRATOR := $(word 2,$(subst -, ,$(SCALE)))
-P_DT := $(word 3,$(subst -, ,$(SCALE)))
+P_INTEGRATOR := $(word 2,$(subst -, ,$(P_BASE)))
+P_DT := $(word 3,$(subst -, ,$(P_BASE)))
 P_SAMPLE_DIR := out/acc-samples
 P_PREP := --method md
 PIPE_FIG := out/$(SCALE)/figures
 else ifneq ($(filter fig% figures pipe-%,$(MAKECMDGOALS)),)
-$(error SCALE must be quick, paper, paper1, tiny or acc-INTEGRATOR-C (got '$(SCALE)'))
+$(error SCALE must be quick, paper, paper1, sys, tiny or acc-INTEGRATOR-C, or BASE_PARAM_VALUE (got '$(SCALE)'))
 endif
+P_RUN := $(PIPE_OUT)/run
+P_DEM_EXTRA :=
+P_PREP_EXTRA :=
+include pipelines/variants.inc
 ifeq ($(P_NSAMP),1)
 ifneq ($(filter fig5 fig6 fig7 figures,$(MAKECMDGOALS)),)
 $(error SCALE=$(SCALE) has a single sample: the collapse fits behind fig5, fig6, fig7 need an ensemble; make pipe-windows fig1 fig2 fig3 fig4 fig-null)
@@ -168,7 +188,7 @@ P_MAP_SAMPLE := s01
 P_BIG := $(if $(P_BIG_N),big,s01)
 P_FIG7_SAMPLES := $(if $(P_BIG_N),big,$(P_SAMPLES))
 P_SAMPLE_DIR ?= $(P_O)/samples
-P_DEM := --inertial $(P_I) $(if $(P_INTEGRATOR),--integrator $(P_INTEGRATOR)) $(if $(P_DT),--dt-factor $(P_DT))
+P_DEM := --inertial $(P_I) $(if $(P_INTEGRATOR),--integrator $(P_INTEGRATOR)) $(if $(P_DT),--dt-factor $(P_DT)) $(P_DEM_EXTRA)
 
 # Tools: order-only prerequisites, so relinking a tool does not re-run an ensemble.
 P_T = $(foreach t,$1,$(BIN)/gran-$t)
@@ -191,19 +211,19 @@ P_DIV_WINS := $(addsuffix -w$(P_SMALL_W),$(P_DIV_STAGES))
 P_SHEAR_WINS := $(addsuffix -w$(P_SMALL_W),$(P_SHEAR_STAGES))
 P_FIG7_WINS := $(addprefix cs-w,$(P_FIG7_WINDOWS))
 P_FIG2_WINS := $(addsuffix -w$(P_BIG_W),$(P_FIG2_STAGES))
-P_CURVES := $(P_SAMPLES:%=$(P_O)/run/%/curve.txt)
+P_CURVES := $(P_SAMPLES:%=$(P_RUN)/%/curve.txt)
 
 # --- pass 1: samples and curves ----------------------------------------------
 # $(call p_sample,NAME,N,SEED)
 define p_sample
 $(P_SAMPLE_DIR)/$1.gran: | $(call P_T,prepare)
 	@mkdir -p $$(@D)
-	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3 $(P_PREP) -o $$@ -q
+	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3 $(P_PREP) $(P_PREP_EXTRA) -o $$@ -q
 $(P_SAMPLE_DIR)/$1.info: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,convert)
 	$(BIN)/gran-convert --info $$< -o $$@
-$(P_O)/run/$1/curve.txt: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,biaxial)
-	rm -rf $(P_O)/run/$1 && mkdir -p $(P_O)/run/$1/ckpt
-	$$(LAUNCH) bash pipelines/pass1.sh $(BIN) $$< $(P_O)/run/$1 $(P_EPS) $(P_CURVE_EVERY) $(P_CKPT_EVERY) \
+$(P_RUN)/$1/curve.txt: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,biaxial)
+	rm -rf $(P_RUN)/$1 && mkdir -p $(P_RUN)/$1/ckpt
+	$$(LAUNCH) bash pipelines/pass1.sh $(BIN) $$< $(P_RUN)/$1 $(P_EPS) $(P_CURVE_EVERY) $(P_CKPT_EVERY) \
 	    "$(P_KEEP_UNTIL)" "$(P_KEEP_EVERY)" $(P_THREADS) $(P_DEM)
 endef
 $(foreach s,$(P_SAMPLES),$(eval $(call p_sample,$s,$(P_N),$(shell echo $$(( $(P_SEED0) + 10#$(s:s%=%) ))))))
@@ -240,18 +260,22 @@ $(P_RATTLER_FILE):
 	echo '$(P_RATTLER_TEXT)' > $@
 	$(if $(filter keep,$(P_RATTLERS)),$(if $(filter 2,$(P_RATTLER_MIN)),touch -d @0 $@))
 P_GRAD_OPTS := --rattlers $(P_RATTLERS) --rattler-min-contacts $(P_RATTLER_MIN)
+# The coarse-graining levels of a sample: down to about one triangle per cell of the
+# full triangulation (2 N triangles), the same for every sample and rattler choice
+# (gran-cg's own default counts the triangles kept, which varies when rattlers' are dropped).
+p_levels = $(shell awk 'BEGIN { t = 2 * $(if $(filter big,$1),$(P_BIG_N),$(P_N)); k = 0; while (4 ^ (k + 1) <= t) k++; print k + 1 }')
 # $(call p_window,SAMPLE,STAGE,W): the triangle table of one window, then its
 # coarse-grained table, its null-test table, and a map at level $4 (MAP-kK.txt).
 define p_window
-$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_O)/run/$1/curve.txt) $(P_RATTLER_FILE) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
-	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_SAMPLE_DIR)/$1.gran $(P_O)/run/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) \
+$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_RUN)/$1/curve.txt) $(P_RATTLER_FILE) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
+	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_SAMPLE_DIR)/$1.gran $(P_RUN)/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) \
 	    "$(P_GRAD_OPTS)" $(P_DEM)
 $(P_O)/cg/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
-	$(BIN)/gran-cg --fields $(call p_fields,$2) $$< -o $$@
+	$(BIN)/gran-cg --fields $(call p_fields,$2) --levels $(call p_levels,$1) $$< -o $$@
 $(P_O)/null/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
-	$(BIN)/gran-cg --fields $(call p_fields,$2) --shuffle $(P_SHUFFLE_SEED) --shuffles $(P_NSHUFFLES) $$< -o $$@
+	$(BIN)/gran-cg --fields $(call p_fields,$2) --levels $(call p_levels,$1) --shuffle $(P_SHUFFLE_SEED) --shuffles $(P_NSHUFFLES) $$< -o $$@
 $(P_O)/map/$1/$2-w$3-k$4.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-cg --fields $(call p_fields,$2) --map-level $4 --map $$@ $$< -o $$@.cg
@@ -297,9 +321,10 @@ p_ratios = $(foreach w,$1,$(P_O)/nullratio/$w.txt)
 P_NULL_DIV_WIN := d$(firstword $(sort $(P_DIV_DELTAS)))-w$(P_SMALL_W)
 P_NULL_SHEAR_WIN := s$(firstword $(sort $(P_SHEAR_DELTAS)))-w$(P_SMALL_W)
 
-# The prepared samples alone (the accuracy benchmark shares them between scales).
-.PHONY: acc-samples
-acc-samples: $(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran)
+# The prepared samples alone (scales and variants share them), and pass 1 alone.
+.PHONY: acc-samples pipe-samples pipe-curves
+acc-samples pipe-samples: $(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran)
+pipe-curves: $(P_CURVES)
 
 # Every window that does not wait for the shear fit, with its tables and maps, and
 # the curves: one sample through both passes (make SCALE=paper1 pipe-windows).
@@ -347,9 +372,11 @@ $(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$
 # Every figure: figures/SCALE/figN.png and a vector copy figN.pdf, from gnuplot.
 P_GP = pipelines/plot.sh
 P_FIGS := fig1 fig2 fig3 fig4 fig5 fig6 fig7 fig-null
-.PHONY: figures $(P_FIGS)
+.PHONY: figures summary $(P_FIGS)
 $(foreach f,$(P_FIGS),$(eval $f: $(P_F)/$f.png $(P_F)/$f.pdf))
 figures: $(P_FIGS) $(P_F)/summary.txt
+# The numbers alone (what sweeps and the systematics compare): no figure drawn.
+summary: $(P_F)/summary.txt
 
 P_FIG1_IN := $(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt $(P_STAGE_FILES)
 $(P_F)/fig1.png $(P_F)/fig1.pdf &: $(call p_deps,$(P_FIG1_IN)) pipelines/fig1.gp pipelines/common.gp
@@ -402,3 +429,52 @@ P_SUMMARY_IN := $(P_O)/curves/peaks.txt $(P_O)/div/collapse.txt $(P_O)/shear/col
 $(P_F)/summary.txt: $(call p_deps,$(P_SUMMARY_IN)) pipelines/summary.sh
 	@mkdir -p $(@D)
 	bash pipelines/summary.sh $(P_SUMMARY_IN) > $@.tmp && mv $@.tmp $@
+
+# --- fit-choice variants (make systematics) -------------------------------------
+# The same ensemble means refitted with one choice of the collapse changed; every
+# other number of their summary is the scale's own. lmin2: points from L = 2 D_max
+# on (still normalised by the mesh value); norm-none: no normalisation; quadratic:
+# gran-collapse --local-fit quadratic.
+P_FITS := lmin2 norm-none quadratic
+p_fit_opts = $(if $(filter lmin2,$1),--l-min $$$$(awk '{ print 2 * $$$$1 }' $(P_O)/dmax.txt),$(if $(filter norm-none,$1),--normalize none,--local-fit quadratic))
+define p_fit
+$(P_O)/fits/$1/div.txt: $(call p_deps,$(P_O)/div/long.txt $(P_O)/stages/cv $(P_O)/dmax.txt) | $(call P_T,collapse)
+	@mkdir -p $$(@D)
+	$$(LAUNCH) $(BIN)/gran-collapse $$< --y div --ec $$$$(cat $(P_O)/stages/cv) -q $(call p_boot,$(P_O)/div/samples.txt) \
+	    $(call p_fit_opts,$1) -o $$@
+$(P_O)/fits/$1/shear.txt: $(call p_deps,$(P_O)/shear/long.txt $(P_O)/shear/saturation.txt $(P_O)/dmax.txt) | $(call P_T,collapse)
+	@mkdir -p $$(@D)
+	$$(LAUNCH) $(BIN)/gran-collapse $$< --y shear --fit-ec $(call p_boot,$(P_O)/shear/samples.txt) \
+	    --max-eps $$$$(awk '$$$$1 == "max_eps" { print $$$$2 }' $(P_O)/shear/saturation.txt) $(call p_fit_opts,$1) -q -o $$@
+$(P_O)/fits/$1/summary.txt: $(call p_deps,$(P_O)/fits/$1/div.txt $(P_O)/fits/$1/shear.txt $(P_SUMMARY_IN)) pipelines/summary.sh
+	bash pipelines/summary.sh $(P_O)/curves/peaks.txt $(P_O)/fits/$1/div.txt $(P_O)/fits/$1/shear.txt \
+	    $(wordlist 4,99,$(P_SUMMARY_IN)) > $$@.tmp && mv $$@.tmp $$@
+endef
+$(foreach f,$(P_FITS),$(eval $(call p_fit,$f)))
+.PHONY: pipe-fits
+pipe-fits: $(P_FITS:%=$(P_O)/fits/%/summary.txt)
+
+# --- what a study asks of a scale (pipelines/studies.mk) --------------------------
+# pipe-value PARAM=...: this scale's own value of a variant parameter (the tools'
+# defaults where the scale sets none); pipe-cost: the estimated CPU time of what
+# its summary still needs, from the paper run's measured costs (README: prep
+# 12.8 CPU s, pass 1 31 s, windows 11 s per 10 000-grain sample at I = 5e-5, Verlet
+# c = 0.3), scaled with the grain count and the number of steps; pipe-check: nothing
+# (a variant's name is checked when make reads it).
+.PHONY: pipe-value pipe-cost pipe-check
+pipe-check: ;
+pipe-value:
+	@echo '$(strip $(if $(filter inertial,$(PARAM)),$(P_I),$(if $(filter window,$(PARAM)),$(P_SMALL_W),$(if $(filter rattlers,$(PARAM)),$(P_RATTLERS),$(if $(filter nsamp,$(PARAM)),$(P_NSAMP),$(if $(filter n,$(PARAM)),$(P_N),$(if $(filter integrator,$(PARAM)),$(or $(P_INTEGRATOR),gear)-$(or $(P_DT),0.1),$(if $(filter mu,$(PARAM)),1,$(if $(filter kn-level,$(PARAM)),1000,$(if $(filter d-max,$(PARAM)),3,$(if $(filter damping,$(PARAM)),per-pair,none)))))))))))'
+P_SUMMARY_WINS := $(sort $(foreach s,$(P_SAMPLES),$(addprefix $s/,$(P_DIV_WINS) $(P_SHEAR_WINS))) $(foreach s,$(P_FIG7_SAMPLES),$s/cs-w$(P_BIG_W)))
+pipe-cost:
+	@awk -v scale='$(SCALE)' -v n=$(P_N) -v i=$(P_I) -v eps=$(P_EPS) -v c='$(or $(P_DT),0.1)' -v integ='$(or $(P_INTEGRATOR),gear)' \
+	    -v prep='$(P_PREP)' -v nsamp=$(P_NSAMP) \
+	    -v ms=$(words $(filter-out $(wildcard $(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran)),$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran))) \
+	    -v mr=$(words $(filter-out $(wildcard $(P_CURVES)),$(P_CURVES))) \
+	    -v mw=$(words $(filter-out $(wildcard $(P_SUMMARY_WINS:%=$(P_O)/win/%.tri)),$(P_SUMMARY_WINS:%=$(P_O)/win/%.tri))) \
+	    -v nw=$(words $(P_SUMMARY_WINS)) 'BEGIN { \
+	    size = n / 1e4; steps = (5e-5 / i) * (0.3 / c) * (integ == "gear" ? 0.85 : 1); \
+	    p = ms * 12.8 * size * (prep ~ /fire/ ? 1 : 10); r = mr * 31 * size * steps * eps / 0.015; \
+	    w = (nw ? mw / nw : 0) * nsamp * 11 * size * steps; \
+	    printf "%s: estimated %.0f CPU min (preparation %.0f, pass 1 %.0f, windows %.0f; %d of %d samples, %d of %d runs, %d of %d windows to do)\n", \
+	        scale, (p + r + w) / 60, p / 60, r / 60, w / 60, ms, nsamp, mr, nsamp, mw, nw }'

@@ -69,7 +69,12 @@ numdiff -q -a 1e-15 "$tmp/one.txt" "$tmp/two.txt" > /dev/null 2>&1 && ok "gran-m
     bad "gran-mean of one table differs from two copies: $(paste -d'|' "$tmp/one.txt" "$tmp/two.txt" | head -2)"
 
 # --- the pipeline end to end -----------------------------------------------------
-mk=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny PIPE_OUT="$tmp/out" PIPE_FIG="$tmp/fig")
+# Under OUT_ROOT and FIG_ROOT, so that the studies below find the tiny scale as their
+# base; $tmp/out and $tmp/fig are its folders.
+mkdir -p "$tmp/root/tiny" "$tmp/figroot/tiny"
+ln -s root/tiny "$tmp/out"
+ln -s figroot/tiny "$tmp/fig"
+mk=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny OUT_ROOT="$tmp/root" FIG_ROOT="$tmp/figroot")
 start=$(date +%s)
 "${mk[@]}" -j2 figures > "$tmp/log" 2>&1 || { tail -20 "$tmp/log" >&2; bad "make figures failed"; exit 1; }
 ok "make figures SCALE=tiny in $(($(date +%s) - start)) s"
@@ -138,6 +143,54 @@ sleep 1
 rm "$tmp/fig/fig1.pdf" "$tmp/fig/fig1.png"
 "${mk[@]}" fig1 > "$tmp/log3" 2>&1
 cmp -s "$tmp/fig1-first.pdf" "$tmp/fig/fig1.pdf" && ok "a redrawn PDF is byte-identical" || bad "a redrawn fig1.pdf differs from the first"
+
+# --- studies over scales on the tiny base (make sweep, make fss, make systematics) --
+st=(make --no-print-directory -C "$root" BIN="$bin" STUDY_BASE=tiny OUT_ROOT="$tmp/root" FIG_ROOT="$tmp/figroot"
+    SYS_TABLE="$tmp/systematics.txt")
+sw=$tmp/figroot/sweep-window
+# A bad value is named before anything runs.
+if "${st[@]}" sweep PARAM=inertial VALUES="4e-4 fast" > "$tmp/s0" 2>&1; then bad "make sweep accepted VALUES='4e-4 fast'"
+elif grep -q "inertial must be a positive number (got 'fast')" "$tmp/s0" && ! grep -q -e gran-prepare -e pass1.sh "$tmp/s0"; then
+    ok "make sweep names a bad value and runs nothing"
+else bad "make sweep with a bad value: $(head -3 "$tmp/s0")"; fi
+# The plan: the base's own window is the base itself (nothing left), the other
+# setting re-runs windows from the base's checkpoints (no preparation, no pass 1).
+"${st[@]}" -n sweep PARAM=window VALUES="5e-6 1e-5" > "$tmp/s1" 2>&1
+if grep -q "^tiny: estimated 0 CPU min" "$tmp/s1" && grep -q "^tiny_window_1e-5: estimated" "$tmp/s1" &&
+    grep -q "window.sh .*tiny_window_1e-5" "$tmp/s1" && ! grep -q -e "pass1.sh" -e "gran-prepare" "$tmp/s1"; then
+    ok "make -n sweep PARAM=window: the cost, and windows only for the new setting"
+else bad "make -n sweep PARAM=window plans: $(grep -e estimated -e pass1 -e gran-prepare "$tmp/s1" | head -4)"; fi
+"${st[@]}" -j2 sweep PARAM=window VALUES="5e-6 1e-5" > "$tmp/s2" 2>&1 || { tail -5 "$tmp/s2" >&2; bad "make sweep failed"; }
+nset=$(awk '!/^#/ && $2 == "rho_v" { n++ } END { print n + 0 }' "$sw/summary.txt" 2>/dev/null || echo 0)
+base_rows=$(awk '!/^#/ && NF == 4' "$tmp/fig/summary.txt" | md5sum)
+sweep_rows=$(awk '!/^#/ && $1 == "5e-6" { $1 = ""; sub(/^ /, ""); print }' "$sw/summary.txt" | md5sum)
+[ -s "$sw/sweep.png" ] && [ -s "$sw/sweep.pdf" ] && [ "$nset" = 2 ] && [ "$base_rows" = "$sweep_rows" ] &&
+    ok "make sweep: figure, table of 2 settings, the base's setting is the base's summary" ||
+    bad "make sweep: $nset settings, figure $(ls "$sw" 2>&1 | paste -sd' ')"
+"${st[@]}" -j2 sweep PARAM=window VALUES="5e-6 1e-5" > "$tmp/s3" 2>&1
+! grep -q -e "window.sh" -e "pass1.sh" -e "pipelines/study.sh" "$tmp/s3" && ok "a second make sweep does nothing" ||
+    bad "a second make sweep ran: $(grep -e window.sh -e pass1.sh -e pipelines/study.sh "$tmp/s3" | head -2)"
+"${st[@]}" -j2 sweep PARAM=window VALUES="5e-6 1e-5 2e-5" > "$tmp/s4" 2>&1 || bad "make sweep with a third value failed"
+other=$(grep "window.sh" "$tmp/s4" | grep -vc "tiny_window_2e-5" || true)
+[ "$other" = 0 ] && grep -q "window.sh" "$tmp/s4" && ok "a new value runs only that value" || bad "a new value re-ran $other other windows"
+# make fss: a size of its own (200 grains, 5 samples: the base's 600 grains, at least
+# the bootstrap's 5), the base's size the base itself; each size's cell edge in D_max.
+"${st[@]}" -j2 fss FSS_SIZES="300 200" > "$tmp/s5" 2>&1 || { tail -5 "$tmp/s5" >&2; bad "make fss failed"; }
+np=$(grep -c "pass1.sh .*tiny_n_200/samples/s0[1-5].gran" "$tmp/s5" || true)
+cell300=$(awk '$1 == "300" && $2 == "cell_over_Dmax" { print $3 }' "$tmp/figroot/fss/summary.txt")
+want300=$(awk -v d="$(cat "$tmp/out/dmax.txt")" '$1 == "cell" { c += sqrt($2 * $3); k++ } END { printf "%.6g", c / k / d }' "$tmp/out"/samples/*.info)
+[ "$np" = 5 ] && ! grep -q "pass1.sh .*tiny/samples" "$tmp/s5" && [ "$cell300" = "$want300" ] && [ -s "$tmp/figroot/fss/fss.png" ] &&
+    ok "make fss: 5 new runs of 200 grains only, cell edges in D_max, figure" ||
+    bad "make fss: $np runs of 200 grains, cell $cell300 (expected $want300)"
+# make systematics: the settings already run cost nothing; the fit choices refit the
+# baseline's means; one row per variant and their shifts from the baseline.
+"${st[@]}" -j2 systematics SYS_VARIANTS="window_1e-5" > "$tmp/s6" 2>&1 || { tail -5 "$tmp/s6" >&2; bad "make systematics failed"; }
+rows=$(awk '/^#/ || NF == 0 { next } { print $1 }' "$tmp/systematics.txt" | paste -sd' ')
+same_ecv=$(awk '!/^#/ && NF { print $2 }' "$tmp/systematics.txt" | sort -u | wc -l)
+[ "$rows" = "baseline window_1e-5 fit_lmin2 fit_norm-none fit_quadratic window_1e-5 fit_lmin2 fit_norm-none fit_quadratic" ] &&
+    ! grep -q -e "window.sh" -e "pass1.sh" "$tmp/s6" && [ -s "$tmp/figroot/systematics/systematics.png" ] &&
+    ok "make systematics: one row per variant, the shifts, the figure, no DEM run" ||
+    bad "make systematics: rows '$rows'"
 
 if [ "$fails" -gt 0 ]; then echo "pipeline: $fails failed" >&2; exit 1; fi
 echo "pipeline: all passed"

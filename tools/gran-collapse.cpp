@@ -28,7 +28,7 @@ int main(int argc, char** argv)
     std::string input = "-", output, y, exclude, normalize = "mesh", collapsed, samples, local_fit = "line", method = "hh";
     std::optional<double> ec;
     bool fit_ec = false, strict = false;
-    double ec_min = 0, ec_max = 0, max_eps = 1e300;
+    double ec_min = 0, ec_max = 0, max_eps = 1e300, l_min = 0;
     gran::scaling::CollapseOptions options;
     gran::scaling::FitSettings settings;
     int bootstrap = 0, grid = 41;
@@ -40,6 +40,7 @@ int main(int argc, char** argv)
     tool.option("ec-max", ec_max, "B", "upper bound of ec with --fit-ec [2 x largest eps1]", false);
     tool.option("min-delta", options.min_delta, "D", "leave out curves with Delta < D");
     tool.option("x-min", options.x_min, "X", "leave out points with L Delta^nu < X", false);
+    tool.option("l-min", l_min, "LMIN", "leave out points with L < LMIN (after the normalisation by the mesh value)", false);
     tool.option("x-max", options.x_max, "X", "leave out points with L Delta^nu > X", false);
     tool.option("exclude-eps", exclude, "LIST", "leave out the curves at these eps1 (comma-separated)");
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E (saturated)", false);
@@ -80,6 +81,7 @@ int main(int argc, char** argv)
         gran::cli::require(!fit_ec || ec_max == 0 || ec_max > ec_min, "--ec-max must be above --ec-min");
         gran::cli::require(fit_ec || (ec_min == 0 && ec_max == 0), "--ec-min and --ec-max go with --fit-ec");
         gran::cli::require_non_negative("x-min", options.x_min);
+        gran::cli::require_non_negative("l-min", l_min);
         gran::cli::require(options.min_overlap > 0 && options.min_overlap <= 1, "--min-overlap must be in (0, 1]");
         gran::cli::require_non_negative("min-delta", options.min_delta);
         settings.grid_rho = settings.grid_nu = grid;
@@ -92,6 +94,7 @@ int main(int argc, char** argv)
         how.normalize = normalize == "mesh";
         if (!exclude.empty()) how.exclude = gran::cli::parse_number_list("exclude-eps", exclude);
         how.max_eps = max_eps;
+        how.l_min = l_min;
 
         const auto table = gran::io::read_table(input);
         if (y.empty()) y = sc::default_value_column(table);

@@ -147,6 +147,11 @@ Prepared prepare_curves(CurveSet raw, const Preparation& how)
 {
     Prepared out;
     if (how.normalize) normalize_by_mesh(raw);
+    // The small scales are left out after the normalisation, which still divides by
+    // the mesh-scale value (a fit "from 2 D_max on" keeps the mesh as its reference).
+    if (how.l_min > 0)
+        for (auto& c : raw.curves)
+            std::erase_if(c.points, [&](const auto& p) { return p.L < how.l_min; });
     out.excluded = exclude_curves(raw, how.exclude, how.max_eps);
     require_positive_values(raw);
     out.fit = std::move(raw);

@@ -66,6 +66,7 @@ struct Preparation {
     bool normalize = true;           ///< divide each curve by its mesh-scale value
     std::vector<double> exclude;     ///< eps1 values left out
     double max_eps = 1e300;          ///< curves above are left out
+    double l_min = 0;                ///< points with L < l_min are left out, after the normalisation
 };
 struct Prepared {
     CurveSet fit;                    ///< the curves of the fit

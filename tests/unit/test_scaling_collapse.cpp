@@ -297,3 +297,27 @@ TEST_CASE("coverage of the curvature errors with the quadratic local fit", "[sca
             }
         }
 }
+
+TEST_CASE("l_min leaves out the small scales after dividing by the mesh value", "[scaling][collapse]")
+{
+    using namespace gran::scaling;
+    CurveSet set;
+    set.column = "y";
+    Curve c;
+    c.eps1 = 0.001;
+    // mesh row y = 4, then L = 1, 2, 4, 8 with y = 2, 1, 0.5, 0.25
+    c.points = {{0.5, 4, 0.4, 0, true, 1}, {1, 2, 0.2, 0, false, 2}, {2, 1, 0.1, 0, false, 3},
+                {4, 0.5, 0.05, 0, false, 4}, {8, 0.25, 0.025, 0, false, 5}};
+    set.curves.push_back(c);
+    Preparation how;
+    how.l_min = 2;
+    const Prepared prep = prepare_curves(set, how);
+    REQUIRE(prep.fit.curves.size() == 1);
+    const auto& pts = prep.fit.curves[0].points;
+    REQUIRE(pts.size() == 3);
+    CHECK(pts[0].L == 2);
+    CHECK(pts[0].y == Approx(0.25));   // 1 / 4: still the mesh value's scale
+    CHECK(pts[2].y == Approx(0.0625));
+    how.l_min = 0;
+    CHECK(prepare_curves(set, how).fit.curves[0].points.size() == 5);
+}

@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# The tables and figures of the studies over scales (pipelines/studies.mk).
+#   study.sh collect OUT 'SETTING...' SUMMARY...   one long table of every summary:
+#                                                  '# setting key value err kind'
+#   study.sh cells TABLE OUT_ROOT SCALE...         add each scale's cell edge in D_max
+#                                                  (key cell_over_Dmax, mean over samples)
+#   study.sh wide TABLE OUT BASE                   bench/results/systematics.txt: one row per
+#                                                  variant, and each variant's shifts from the
+#                                                  baseline in combined standard errors
+#   study.sh plot KIND DIR XNAME OUT_ROOT TITLE    DIR/KIND.png and .pdf (KIND sweep, fss,
+#                                                  systematics) from DIR/summary.txt
+set -euo pipefail
+here=$(dirname "$0")
+cmd=$1
+shift
+case $cmd in
+collect)
+    out=$1 settings=$2
+    shift 2
+    read -r -a names <<< "$settings"
+    [ "${#names[@]}" -eq "$#" ] || { echo "study.sh: ${#names[@]} settings for $# summaries" >&2; exit 1; }
+    mkdir -p "$(dirname "$out")"
+    {
+        echo "# one row per setting and summary key (pipelines/summary.sh: errors of the kind named)"
+        echo "# setting key value err kind"
+        k=0
+        for f in "$@"; do
+            awk -v s="${names[$k]}" '!/^#/ && NF == 4 { print s, $0 }' "$f"
+            k=$((k + 1))
+        done
+    } > "$out.tmp"
+    mv "$out.tmp" "$out"
+    ;;
+cells)
+    table=$1 root=$2
+    shift 2
+    for s in "$@"; do
+        dir=$root/$s/samples
+        [ -d "$dir" ] || dir=$root/${s%%_*}/samples
+        n=$(awk '$1 == "n" { print $2; exit }' "$(ls "$dir"/*.info | head -1)")
+        awk -v n="$n" -v d="$(cat "$root/$s/dmax.txt")" '$1 == "cell" { c += sqrt($2 * $3); k++ }
+            END { printf "%s cell_over_Dmax %.6g %.3g none\n", n, c / k / d, 0 }' "$dir"/*.info
+    done > "$table.cells"
+    cat "$table.cells" >> "$table"
+    rm -f "$table.cells"
+    ;;
+wide)
+    in=$1 out=$2 base=$3
+    mkdir -p "$(dirname "$out")"
+    awk -v base="$base" '
+        /^#/ { next }
+        # The counts and the resolution of the band, and where a null ratio peaks, stay in
+        # the summaries; the table keeps the numbers a reader compares.
+        $2 ~ /^band_maps|_below_|_resolution|max_ratio_L_over_Dmax$/ { next }
+        { if (!($1 in seen)) { seen[$1] = 1; order[++nv] = $1 }
+          if (!($2 in kseen)) { kseen[$2] = 1; keys[++nk] = $2 }
+          v[$1, $2] = $3; e[$1, $2] = $4; kind[$1, $2] = $5 }
+        END {
+            print "# make systematics: the study (base scale " base ") with one choice changed per row;"
+            print "# every summary key with its error (pipelines/summary.sh; fit_* rows refit the baseline"
+            print "# means, their other keys are the baseline'"'"'s). The last column names the keys whose"
+            print "# exponent the data do not bound (error: anywhere in the search box)."
+            h = "# variant"; for (j = 1; j <= nk; j++) h = h " " keys[j] " " keys[j] "_err"; print h " unconstrained"
+            for (i = 1; i <= nv; i++) {
+                s = order[i]; line = s; u = ""
+                for (j = 1; j <= nk; j++) {
+                    k = keys[j]
+                    line = line " " ((s, k) in v ? v[s, k] " " e[s, k] : "none none")
+                    if (kind[s, k] == "unconstrained") u = u (u == "" ? "" : ",") k
+                }
+                print line " " (u == "" ? "-" : u)
+            }
+            print ""
+            print "# shifts from the baseline: (variant - baseline) / sqrt(err^2 + err_baseline^2), for"
+            print "# the keys with errors (the variants share the baseline'"'"'s samples: the shifts of"
+            print "# correlated estimates, a conservative scale; u: unconstrained in either)"
+            h = "# variant"; for (j = 1; j <= nk; j++) h = h " " keys[j]; print h
+            b = order[1]
+            for (i = 2; i <= nv; i++) {
+                s = order[i]; line = s
+                for (j = 1; j <= nk; j++) {
+                    k = keys[j]
+                    if (kind[s, k] == "unconstrained" || kind[b, k] == "unconstrained") { line = line " u"; continue }
+                    if (!((s, k) in v) || !((b, k) in v) || v[s, k] == "none" || v[b, k] == "none") { line = line " none"; continue }
+                    se = sqrt(e[s, k] ^ 2 + e[b, k] ^ 2)
+                    line = line " " (se > 0 ? sprintf("%.2f", (v[s, k] - v[b, k]) / se) : "none")
+                }
+                print line
+            }
+        }' "$in" > "$out.tmp"
+    mv "$out.tmp" "$out"
+    ;;
+plot)
+    kind=$1 dir=$2 xname=$3 root=$4 title=$5
+    dat=$root/plot/$kind
+    mkdir -p "$dat"
+    # One file per key: 'x value err label' (x: the setting, or its rank when the
+    # settings are not all numbers; label: the setting; unconstrained errors dropped).
+    awk -v dat="$dat" -v fss="$([ "$kind" = fss ] && echo 1 || echo 0)" '
+        /^#/ { next }
+        { if (!($1 in rank)) { rank[$1] = ++n; name[n] = $1; if ($1 !~ /^[-+0-9.eE]+$/) text = 1 }
+          v[$1, $2] = $3; e[$1, $2] = $4; k[$1, $2] = $5; keys[$2] = 1 }
+        END {
+            for (key in keys) {
+                f = dat "/" key ".dat"; printf "" > f
+                for (i = 1; i <= n; i++) {
+                    s = name[i]
+                    if (!((s, key) in v) || v[s, key] == "none") continue
+                    x = fss ? v[s, "cell_over_Dmax"] : (text ? i : s)
+                    err = k[s, key] == "unconstrained" ? "NaN" : e[s, key]
+                    print x, v[s, key], err, s > f
+                }
+                close(f)
+            }
+        }' "$dir/summary.txt"
+    textual=$(awk '!/^#/ && $1 !~ /^[-+0-9.eE]+$/ { t = 1 } END { print t + 0 }' "$dir/summary.txt")
+    case $kind in sweep | fss) size='w=11; h=6.5' ;; *) size='w=12; h=8' ;; esac
+    for fmt in png pdf; do
+        gnuplot -e "fmt='$fmt'; out='$dir/.$kind.tmp.$fmt'; dir='$dat'; xname='$xname'; textual=$textual; title='$title'; $size" \
+            "$here/common.gp" "$here/$kind.gp"
+        if [ "$fmt" = pdf ]; then
+            LC_ALL=C perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:20000101000000Z)}g' "$dir/.$kind.tmp.pdf"
+        fi
+        mv "$dir/.$kind.tmp.$fmt" "$dir/$kind.$fmt"
+    done
+    ;;
+*)
+    echo "study.sh: unknown command '$cmd' (collect, cells, wide, plot)" >&2
+    exit 2
+    ;;
+esac
