@@ -1,5 +1,5 @@
 # make fss: the lengths and the exponents against the cell edge L / D_max, one point
-# per system size, with their errors (an unconstrained exponent without its bar).
+# per system size, with their errors (an unconstrained exponent: no bar).
 set multiplot layout 2, 2 title title font ',11'
 stats dir.'/cell_over_Dmax.dat' u 1 nooutput
 set logscale x
@@ -10,17 +10,17 @@ set xlabel 'cell edge L / D_{max}'
 set key top left
 d = dir.'/'
 set ylabel 'length / D_{max}'
-plot d.'Lsat_over_Dmax.dat' u 1:2:3 w yerrorlines pt 7 lc rgb '#b2182b' t 'L*_{sat} (shear)', \
-     d.'band_width_over_Dmax.dat' u 1:2:3 w yerrorlines pt 5 lc rgb '#2166ac' t 'band width (FWHM)', \
+plot d.'Lsat_over_Dmax.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'L*_{sat} (shear)', \
+     d.'band_width_over_Dmax.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'band width (FWHM)', \
      d.'cell_over_Dmax.dat' u 1:($2/2) w l dt 2 lc rgb '#888888' t 'L / 2'
 set ylabel 'ρ'
-plot d.'rho_v.dat' u 1:2:3 w yerrorlines pt 7 lc rgb '#b2182b' t 'ρ_v', \
-     d.'rho_s.dat' u 1:2:3 w yerrorlines pt 5 lc rgb '#2166ac' t 'ρ_s'
+plot d.'rho_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ρ_v', \
+     d.'rho_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ρ_s'
 set ylabel 'ν'
-plot d.'nu_v.dat' u 1:2:3 w yerrorlines pt 7 lc rgb '#b2182b' t 'ν_v', \
-     d.'nu_s.dat' u 1:2:3 w yerrorlines pt 5 lc rgb '#2166ac' t 'ν_s'
+plot d.'nu_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ν_v', \
+     d.'nu_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ν_s'
 set ylabel 'strain'
-plot d.'eps_cv.dat' u 1:2:3 w yerrorlines pt 7 lc rgb '#b2182b' t 'ε_{cv}', \
-     d.'eps_peak.dat' u 1:2:3 w yerrorlines pt 5 lc rgb '#2166ac' t 'ε_{peak}', \
-     d.'eps_cs.dat' u 1:2:3 w yerrorlines pt 9 lc rgb '#4d9221' t 'ε_{cs}'
+plot d.'eps_cv.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ε_{cv}', \
+     d.'eps_peak.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ε_{peak}', \
+     d.'eps_cs.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 9 lc rgb '#4d9221' t 'ε_{cs}'
 unset multiplot

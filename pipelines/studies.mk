@@ -16,7 +16,7 @@
 STUDY_BASE ?= sys
 FSS_SIZES ?= 2500 10000 40000
 SYS_VARIANTS ?= rattlers_drop-triangles rattlers_drop-grains window_2e-5 window_1e-4 \
-    inertial_2e-5 inertial_2e-4 damping_rate integrator_gear-0.1
+    inertial_2e-5 inertial_2e-4 damping_rate
 SYS_TABLE ?= bench/results/systematics.txt
 STUDY_MAKE = $(MAKE) --no-print-directory LAUNCH='$(LAUNCH)'
 # The make that only reads a scale (its value, cost, name check): never under -n,

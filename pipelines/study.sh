@@ -95,7 +95,7 @@ plot)
     dat=$root/plot/$kind
     mkdir -p "$dat"
     # One file per key: 'x value err label' (x: the setting, or its rank when the
-    # settings are not all numbers; label: the setting; unconstrained errors dropped).
+    # settings are not all numbers; label: the setting; err -1: unconstrained).
     awk -v dat="$dat" -v fss="$([ "$kind" = fss ] && echo 1 || echo 0)" '
         /^#/ { next }
         { if (!($1 in rank)) { rank[$1] = ++n; name[n] = $1; if ($1 !~ /^[-+0-9.eE]+$/) text = 1 }
@@ -107,14 +107,14 @@ plot)
                     s = name[i]
                     if (!((s, key) in v) || v[s, key] == "none") continue
                     x = fss ? v[s, "cell_over_Dmax"] : (text ? i : s)
-                    err = k[s, key] == "unconstrained" ? "NaN" : e[s, key]
+                    err = k[s, key] == "unconstrained" ? -1 : e[s, key]
                     print x, v[s, key], err, s > f
                 }
                 close(f)
             }
         }' "$dir/summary.txt"
     textual=$(awk '!/^#/ && $1 !~ /^[-+0-9.eE]+$/ { t = 1 } END { print t + 0 }' "$dir/summary.txt")
-    case $kind in sweep | fss) size='w=11; h=6.5' ;; *) size='w=12; h=8' ;; esac
+    case $kind in sweep | fss) size='w=11; h=6.5' ;; *) size='w=12; h=9' ;; esac
     for fmt in png pdf; do
         gnuplot -e "fmt='$fmt'; out='$dir/.$kind.tmp.$fmt'; dir='$dat'; xname='$xname'; textual=$textual; title='$title'; $size" \
             "$here/common.gp" "$here/$kind.gp"

@@ -1,10 +1,11 @@
 # make sweep: the study's headline numbers against one parameter (xname), one panel
-# each, with their errors (an unconstrained exponent is drawn without its bar).
+# each, with their errors (an unconstrained exponent: an open circle, no bar).
 # dir holds KEY.dat files 'x value err label'; textual = 1 when the settings are names.
 set multiplot layout 2, 3 title title font ',11'
 stats dir.'/eps_cv.dat' u 1 nooutput
 if (textual) { set xrange [0.5:STATS_max + 0.5] } else { set logscale x; set format x '%g'; set xrange [STATS_min / 1.6:STATS_max * 1.6] }
 set xlabel xname
+set xtics noenhanced
 unset key
 keys = 'eps_cv eps_peak rho_v nu_v rho_s nu_s'
 labels = 'ε_{cv} ε_{peak} ρ_v ν_v ρ_s ν_s'
@@ -12,9 +13,9 @@ do for [i=1:6] {
     f = dir.'/'.word(keys, i).'.dat'
     set ylabel word(labels, i)
     if (textual) {
-        plot f u 1:2:3:xtic(4) w yerrorbars pt 7 ps 0.9 lc rgb '#b2182b', f u 1:2 w p pt 7 ps 0.9 lc rgb '#b2182b'
+        plot f u 1:($3 < 0 ? NaN : $2):3:xtic(4) w yerrorbars pt 7 ps 0.9 lc rgb '#b2182b', f u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 1.6 lc rgb '#b2182b'
     } else {
-        plot f u 1:2:3 w yerrorlines pt 7 ps 0.9 lc rgb '#b2182b', f u 1:2 w p pt 7 ps 0.9 lc rgb '#b2182b'
+        plot f u 1:($3 < 0 ? NaN : $2):3 w yerrorlines pt 7 ps 0.9 lc rgb '#b2182b', f u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 1.6 lc rgb '#b2182b'
     }
 }
 unset multiplot
