@@ -263,7 +263,10 @@ P_GRAD_OPTS := --rattlers $(P_RATTLERS) --rattler-min-contacts $(P_RATTLER_MIN)
 # The coarse-graining levels of a sample: down to about one triangle per cell of the
 # full triangulation (2 N triangles), the same for every sample and rattler choice
 # (gran-cg's own default counts the triangles kept, which varies when rattlers' are dropped).
-p_levels = $(shell awk 'BEGIN { t = 2 * $(if $(filter big,$1),$(P_BIG_N),$(P_N)); k = 0; while (4 ^ (k + 1) <= t) k++; print k + 1 }')
+p_level_count = $(shell awk 'BEGIN { t = 2 * $1; k = 0; while (4 ^ (k + 1) <= t) k++; print k + 1 }')
+P_LEVELS := $(call p_level_count,$(P_N))
+P_BIG_LEVELS := $(if $(P_BIG_N),$(call p_level_count,$(P_BIG_N)))
+p_levels = $(if $(filter big,$1),$(P_BIG_LEVELS),$(P_LEVELS))
 # $(call p_window,SAMPLE,STAGE,W): the triangle table of one window, then its
 # coarse-grained table, its null-test table, and a map at level $4 (MAP-kK.txt).
 define p_window
