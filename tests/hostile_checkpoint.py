@@ -4,15 +4,16 @@ file stays well-formed and only the value is hostile (the bad-input corpus, issu
 
     tests/hostile_checkpoint.py IN OUT FIELD[ENTRY]=VALUE ...
 
-FIELD is a name of lib/dem/checkpoint.cpp's layout (k_n, dt, skin, cx.mode, cy.de,
-step, ax, inv_m, ...); ENTRY picks one element of an array field (default 0). VALUE is
-a Python literal (inf, -1, 1e-300, 9223372036854775807).
+FIELD is a name of lib/dem/checkpoint.cpp's layout (k_n, dt, skin, damping and gamma_n
+in version 2, cx.mode, cy.de, step, ax, inv_m, ...); ENTRY picks one element of an
+array field (default 0). VALUE is a Python literal (inf, -1, 1e-300, 9223372036854775807).
 """
 import struct
 import sys
 
 PARAMS = [("k_n", "d"), ("kt_ratio", "d"), ("zeta", "d"), ("mu", "d"), ("dt", "d"), ("skin", "d"),
           ("max_overlap", "d"), ("max_ke", "d"), ("integrator", "I"), ("sort", "B")]
+PARAMS_V2 = [("damping", "I"), ("gamma_n", "d")]  # version 2 onwards
 AXIS = [("mode", "I"), ("L", "d"), ("L1", "d"), ("L2", "d"), ("L3", "d"), ("L_ref", "d"), ("e0", "d"),
         ("step0", "q"), ("de", "d"), ("target", "d"), ("mass", "d"), ("gain", "d")]
 GRAIN_DOUBLES = ["a", "inv_m", "inv_I", "sx", "sy", "vx", "vy", "w", "ax", "ay", "aw", "jx", "jy", "jw", "bsx", "bsy"]
@@ -46,7 +47,8 @@ def layout(data):
         pos += n * struct.calcsize("<" + code)
         return n
 
-    for name, code in PARAMS:
+    (version,) = struct.unpack_from("<I", data, 8)
+    for name, code in PARAMS + (PARAMS_V2 if version >= 2 else []):
         scalar(name, code)
     scalar("xlo", "d")
     scalar("ylo", "d")

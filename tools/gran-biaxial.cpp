@@ -20,8 +20,8 @@ int main(int argc, char** argv)
         "step time eps1 eps2 epsv sigma1 sigma2 tau coord sliding ke (strains and stresses positive\n"
         "in compression, tau = (sigma1 - sigma3)/sigma3, coord = 2 contacts / N), snapshot pairs and\n"
         "checkpoints; --resume continues a checkpoint bit-identically (IN is then not needed).");
-    std::string input = "-", curve, snap_at, snap_dir = ".", checkpoint, keep, resume, integrator;
-    std::optional<double> mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, skin;
+    std::string input = "-", curve, snap_at, snap_dir = ".", checkpoint, keep, resume, integrator, damping_mode;
+    std::optional<double> mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, skin, gamma_n;
     double until = -1, curve_every = 1e-4, window = 5e-6, ckpt_every = 0;
     int threads = 1;
     tool.option("until", until, "EPS1", "stop at the first step with eps1 >= EPS1 (required)", false);
@@ -41,6 +41,8 @@ int main(int argc, char** argv)
     tool.option("inertial", inertial, "I", "inertial number I = eps1' <d> sqrt(rho / sigma3) [5e-5]");
     tool.option("mu", mu, "MU", "friction coefficient [1]");
     tool.option("damping", zeta, "ZETA", "normal viscous damping, fraction of critical [0.7]");
+    tool.option("damping-mode", damping_mode, "MODE", "per-pair: eta = 2 ZETA sqrt(m_ij k_n); rate: eta = m_ij gamma_n [per-pair]");
+    tool.option("gamma-n", gamma_n, "G", "rate mode: the damping rate [mean 2 ZETA sqrt(k_n/m_ij) over the loaded contacts]");
     tool.option("kn-level", kn, "KAPPA", "stiffness level k_n / sigma3 [1000]");
     tool.option("kt-ratio", kt, "R", "k_t / k_n [1]");
     tool.option("cell-mass", cell_mass, "M", "mass of the lateral cell degree of freedom [total grain mass / sqrt(N)]");
@@ -66,8 +68,13 @@ int main(int argc, char** argv)
             if (v) gran::cli::require_positive(name, *v);
         if (mu) gran::cli::require_non_negative("mu", *mu);
         if (zeta) gran::cli::require_non_negative("damping", *zeta);
-        gran::dem::BiaxialPhysics ph{mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, std::nullopt, skin, std::nullopt};
+        if (gamma_n) gran::cli::require_non_negative("gamma-n", *gamma_n);
+        gran::dem::BiaxialPhysics ph{mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, std::nullopt, skin,
+                                     std::nullopt, std::nullopt, gamma_n};
         if (!integrator.empty()) ph.integrator = gran::dem::integrator_from_name(integrator);
+        if (!damping_mode.empty()) ph.damping = gran::dem::damping_from_name(damping_mode);
+        gran::cli::require(!gamma_n || damping_mode == "rate", "--gamma-n needs --damping-mode rate");
+        gran::cli::require(!(gamma_n && zeta), "give --damping ZETA (the default rate) or --gamma-n, not both");
         gran::dem::BiaxialOutputs out;
         out.until = until;
         out.curve_path = curve;

@@ -165,9 +165,23 @@ void BiaxialRun::start(const io::Configuration& c, const BiaxialPhysics& ph)
     st.strain_rate = strain_rate_from_inertial(st.inertial, st.sigma3, dsum / static_cast<double>(c.size()));
     if (ph.strain_per_step) p.dt = *ph.strain_per_step / st.strain_rate;
     else p.dt = time_step_from_factor(ph.dt_factor.value_or(default_dt_factor(p.integrator)), rmin, p.k_n);
+    if (ph.gamma_n && ph.damping.value_or(Damping::per_pair) != Damping::rate)
+        throw UsageError("--gamma-n needs --damping-mode rate");
+    if (ph.gamma_n && !(std::isfinite(*ph.gamma_n) && *ph.gamma_n >= 0))
+        throw UsageError("--gamma-n must not be negative (got " + io::to_text(*ph.gamma_n) + ")");
     sys = System{};
     sys.p = p;
     sys.load(c);
+    if (ph.damping.value_or(Damping::per_pair) == Damping::rate) {
+        // One rate for the whole run; by default the per-pair law's mean rate over the contacts
+        // of the loaded configuration (the load evaluated them), so the mean damping is unchanged.
+        double g = ph.gamma_n ? *ph.gamma_n : sys.mean_pair_damping_rate();
+        if (!std::isfinite(g))
+            throw Failure("--damping-mode rate: the configuration has no contacts to take the mean damping rate "
+                          "over; give --gamma-n");
+        sys.p.damping = Damping::rate;
+        sys.p.gamma_n = g;
+    }
     CellAxis& y = sys.cy;
     y.mode = CellAxis::Mode::strain_rate;
     y.L_ref = sys.reference.ly();
@@ -203,6 +217,8 @@ void BiaxialRun::resume(const std::string& path, const BiaxialPhysics& ph)
     conflict("kn-level", ph.k_n && *ph.k_n * st.sigma3 != p.k_n);
     conflict("kt-ratio", ph.kt_ratio && *ph.kt_ratio != p.kt_ratio);
     conflict("integrator", ph.integrator && *ph.integrator != p.integrator);
+    conflict("damping-mode", ph.damping && *ph.damping != p.damping);
+    conflict("gamma-n", ph.gamma_n && *ph.gamma_n != p.gamma_n);
     conflict("inertial", ph.inertial && *ph.inertial != st.inertial);
     conflict("sigma3", ph.sigma3 && *ph.sigma3 != st.sigma3);
     conflict("cell-mass", ph.cell_mass && *ph.cell_mass != sys.cx.mass);
@@ -242,6 +258,11 @@ void BiaxialRun::write_curve(const std::string& path) const
     t.meta("kn", std::vector<double>{p.k_n});
     t.meta("kt_ratio", std::vector<double>{p.kt_ratio});
     t.meta("damping", std::vector<double>{p.zeta});
+    // Only in rate mode, so that per-pair tables (the default) read as before.
+    if (p.damping == Damping::rate) {
+        t.meta("damping_mode", damping_name(p.damping));
+        t.meta("gamma_n", std::vector<double>{p.gamma_n});
+    }
     t.meta("sigma3", std::vector<double>{st.sigma3});
     t.meta("cell_mass", std::vector<double>{sys.cx.mass});
     t.meta("cell", std::vector<double>{sys.reference.lx(), sys.reference.ly()});

@@ -19,6 +19,10 @@ namespace gran::dem {
 struct BiaxialPhysics {
     std::optional<double> mu, zeta, k_n, kt_ratio, dt_factor, strain_per_step, inertial, cell_mass, sigma3, skin;
     std::optional<Integrator> integrator;
+    /// Normal damping: per-pair (default) or rate; in rate mode gamma_n (1/time) if given,
+    /// else the mean per-pair rate 2 zeta sqrt(k_n / m_ij) over the loaded configuration's contacts.
+    std::optional<Damping> damping;
+    std::optional<double> gamma_n;
 };
 
 /// Default time-step factors, chosen from the run-time-against-error benchmark

@@ -1,8 +1,10 @@
-// Layout (version 1, little-endian):
+// Layout (version 2, little-endian):
 //   char[8] "GRANCKPT", u32 version, u32 flags (0), u64 total size in bytes,
 //   then the fields in the order of encode() below: scalars raw, arrays as
 //   u64 count + raw elements, strings as u64 length + bytes,
 //   u64 checksum: FNV-1a over the preceding bytes as 64-bit words (tail zero-padded).
+// Version 2 adds u32 damping (0 per-pair, 1 rate) and f64 gamma_n after the other
+// parameters; version 1 files (without them) are still read, as per-pair damping.
 #include "dem/checkpoint.hpp"
 
 #include <bit>
@@ -23,7 +25,8 @@ static_assert(std::endian::native == std::endian::little, "checkpoints are littl
 
 namespace {
 
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2;
+constexpr std::uint32_t oldest_version = 1; // still read: per-pair damping, no gamma_n
 
 struct Writer {
     std::string s;
@@ -92,7 +95,7 @@ struct GetAdapter {
     template <class T> void get_or_put(T& v) { r.get(v); }
 };
 
-template <class IO, class P> void params(IO& io, P& p)
+template <class IO, class P> void params(IO& io, P& p, std::uint32_t ver)
 {
     io.get_or_put(p.k_n); io.get_or_put(p.kt_ratio); io.get_or_put(p.zeta); io.get_or_put(p.mu);
     io.get_or_put(p.dt); io.get_or_put(p.skin); io.get_or_put(p.max_overlap); io.get_or_put(p.max_ke);
@@ -100,6 +103,13 @@ template <class IO, class P> void params(IO& io, P& p)
     std::uint8_t sort = p.sort;
     io.get_or_put(sort);
     if constexpr (!std::is_const_v<P>) p.sort = sort;
+    if (ver >= 2) {
+        io.get_or_put(p.damping);
+        io.get_or_put(p.gamma_n);
+    } else if constexpr (!std::is_const_v<P>) {
+        p.damping = Damping::per_pair;
+        p.gamma_n = 0;
+    }
 }
 
 template <class IO, class O> void observables(IO& io, O& o)
@@ -124,8 +134,11 @@ std::string state_problem(const System& s, const SystemArrays& g, const BiaxialS
     for (auto [name, v] : {std::pair{"k_n", p.k_n}, {"dt", p.dt}, {"skin", p.skin}, {"max_overlap", p.max_overlap},
                            {"max_ke", p.max_ke}})
         if (!positive(v)) return field(name, "must be positive and finite (got " + io::to_text(v) + ")");
-    for (auto [name, v] : {std::pair{"kt_ratio", p.kt_ratio}, {"zeta", p.zeta}, {"mu", p.mu}})
+    for (auto [name, v] : {std::pair{"kt_ratio", p.kt_ratio}, {"zeta", p.zeta}, {"mu", p.mu}, {"gamma_n", p.gamma_n}})
         if (!non_negative(v)) return field(name, "must be non-negative and finite (got " + io::to_text(v) + ")");
+    if (p.damping != Damping::per_pair && p.damping != Damping::rate)
+        return field("damping", "is not a known damping mode (got " +
+                                    std::to_string(static_cast<std::uint32_t>(p.damping)) + "; 0 per-pair, 1 rate)");
     if (!finite(s.xlo) || !finite(s.ylo)) return field("xlo/ylo", "is not finite");
     // The biaxial protocol: L_y under the strain-rate schedule, L_x under the cell mass.
     if (s.cy.mode != CellAxis::Mode::strain_rate) return field("cy.mode", "is not the biaxial strain-rate mode");
@@ -245,7 +258,7 @@ std::string encode_checkpoint(const System& s, const BiaxialState& b)
     w.put(version);
     w.put(std::uint32_t{0});
     w.put(std::uint64_t{0}); // total size, patched below
-    params(io, s.p);
+    params(io, s.p, version);
     w.put(s.xlo); w.put(s.ylo);
     axis(io, s.cx);
     axis(io, s.cy);
@@ -290,7 +303,8 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
     r.get(ver);
     r.get(flags);
     r.get(total);
-    if (ver != version) r.fail("unsupported checkpoint version " + std::to_string(ver) + " (this reader knows 1)");
+    if (ver < oldest_version || ver > version)
+        r.fail("unsupported checkpoint version " + std::to_string(ver) + " (this reader knows 1 and 2)");
     if (total != data.size())
         r.fail("checkpoint size mismatch: header says " + std::to_string(total) + " bytes, file has " +
                std::to_string(data.size()));
@@ -298,7 +312,7 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
     std::memcpy(&stored, data.data() + data.size() - 8, 8);
     if (stored != io::checksum64(data.data(), data.size() - 8)) r.fail("checkpoint checksum mismatch (corrupt file)");
     r.d = data.substr(0, data.size() - 8);
-    params(io, s.p);
+    params(io, s.p, ver);
     if (static_cast<std::uint32_t>(s.p.integrator) > 1) r.fail("unknown integrator in checkpoint");
     r.get(s.xlo); r.get(s.ylo);
     axis(io, s.cx);

@@ -50,7 +50,8 @@ inline RelativeVelocity relative_velocity(double dvx, double dvy, double ex, dou
 /// The normal and tangential forces (on j, along n and t) of a contact, DESIGN section 3:
 ///   f_n = max(0, k_n delta - eta v_n)                         never attractive
 ///   f_t = clamp(f_t_old + k_t v_t dt, -mu f_n, mu f_n)        incremental spring, Coulomb slip
-/// with eta = 2 zeta sqrt(m_ij k_n) given per pair. When the pair is apart (c = 0) both
+/// with eta = 2 zeta sqrt(m_ij k_n) given per pair (or eta = m_ij gamma_n in the fixed-rate
+/// variant of docs/dem.md, damping_eta_rate). When the pair is apart (c = 0) both
 /// forces are 0: the history is reset. dt = 0 evaluates without a history increment.
 /// sliding = 1 when the Coulomb cap was applied (|f_t| = mu f_n), else 0.
 struct ContactForce {
@@ -74,6 +75,20 @@ inline ContactForce hooke_coulomb(const LawParams& p, double c, double delta, do
 inline double damping_eta(double eta0, double inv_m_i, double inv_m_j)
 {
     return eta0 * std::sqrt(1.0 / (inv_m_i + inv_m_j));
+}
+
+/// The fixed-rate variant (docs/dem.md; LAMMPS's gran/hooke): eta = m_ij gamma_n, so that the
+/// relative motion m_ij delta'' = -k_n delta - eta delta' is damped at the rate gamma_n
+/// for every pair, whatever its masses.
+inline double damping_eta_rate(double gamma_n, double inv_m_i, double inv_m_j)
+{
+    return gamma_n / (inv_m_i + inv_m_j);
+}
+
+/// The damping rate eta / m_ij of a pair under the per-pair law: 2 zeta sqrt(k_n / m_ij).
+inline double damping_rate_per_pair(double zeta, double k_n, double inv_m_i, double inv_m_j)
+{
+    return 2 * zeta * std::sqrt(k_n * (inv_m_i + inv_m_j));
 }
 
 } // namespace gran::dem

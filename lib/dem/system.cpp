@@ -75,6 +75,18 @@ const char* integrator_name(Integrator integrator)
     return integrator == Integrator::gear ? "gear" : "verlet";
 }
 
+Damping damping_from_name(const std::string& name)
+{
+    if (name == "per-pair") return Damping::per_pair;
+    if (name == "rate") return Damping::rate;
+    throw UsageError("--damping-mode must be 'per-pair' or 'rate' (got '" + name + "')");
+}
+
+const char* damping_name(Damping damping)
+{
+    return damping == Damping::rate ? "rate" : "per-pair";
+}
+
 void System::load(const io::Configuration& c)
 {
     const std::size_t n = c.size();
@@ -414,10 +426,30 @@ void System::refresh_damping()
 {
     const std::size_t np = m_pi.size();
     m_peta.resize(np);
-    const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
-    for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta(eta0, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+    if (p.damping == Damping::rate) {
+        for (std::size_t k = 0; k < np; ++k)
+            m_peta[k] = damping_eta_rate(p.gamma_n, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+    } else {
+        const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
+        for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta(eta0, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+    }
     m_eta_k_n = p.k_n;
     m_eta_zeta = p.zeta;
+    m_eta_gamma_n = p.gamma_n;
+    m_eta_mode = p.damping;
+}
+
+double System::mean_pair_damping_rate() const
+{
+    // A serial sum in pair order: the same value for any thread count.
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < m_pi.size(); ++k) {
+        if (m_pflag[k] == 0) continue;
+        sum += damping_rate_per_pair(p.zeta, p.k_n, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+        ++count;
+    }
+    return count ? sum / static_cast<double>(count) : std::nan("");
 }
 
 void System::check_rebuild(double max_disp2)
@@ -447,7 +479,8 @@ void System::refresh_forces()
 template <class Corr> void System::compute_forces(bool advance_history, Corr&& corr)
 {
     const std::size_t n = size(), np = m_pi.size();
-    if (p.k_n != m_eta_k_n || p.zeta != m_eta_zeta) refresh_damping();
+    if (p.k_n != m_eta_k_n || p.zeta != m_eta_zeta || p.damping != m_eta_mode || p.gamma_n != m_eta_gamma_n)
+        refresh_damping();
     const double Lx = cx.L, Ly = cy.L;
     // Affine rate h' h^-1 of the cell: enters every relative velocity, across the boundary or not.
     const double ex = cx.L1 / Lx, ey = cy.L1 / Ly;

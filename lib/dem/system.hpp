@@ -26,11 +26,22 @@ void set_adaptive_threads(bool on);
 Integrator integrator_from_name(const std::string& name);
 const char* integrator_name(Integrator integrator);
 
+/// How the normal damping coefficient eta_ij of a pair is set (docs/dem.md, "Normal damping").
+enum class Damping : std::uint32_t {
+    per_pair = 0, ///< eta_ij = 2 zeta sqrt(m_ij k_n): a fixed fraction of critical for every pair (DESIGN)
+    rate = 1,     ///< eta_ij = m_ij gamma_n: one damping rate gamma_n for every pair (LAMMPS's gran/hooke)
+};
+/// Parse "per-pair" / "rate"; throws UsageError.
+Damping damping_from_name(const std::string& name);
+const char* damping_name(Damping damping);
+
 /// Physical and numerical parameters (DESIGN section 3 units: sigma3 = D_min = rho = 1).
 struct Params {
     double k_n = 1000;          ///< normal stiffness (force per length of overlap)
     double kt_ratio = 1;        ///< k_t / k_n
-    double zeta = 0.7;          ///< normal viscous damping, fraction of critical
+    double zeta = 0.7;          ///< normal viscous damping, fraction of critical (per_pair mode)
+    Damping damping = Damping::per_pair;
+    double gamma_n = 0;         ///< rate mode: the damping rate eta_ij / m_ij (1/time), >= 0
     double mu = 0;              ///< Coulomb friction coefficient
     double dt = 1e-3;           ///< time step
     double skin = 0.1;          ///< Verlet skin (length) of the neighbour list
@@ -101,7 +112,7 @@ struct SystemArrays {
 /// consistent by the setters.
 class System {
 public:
-    /// Parameters; k_n and zeta may change between steps (the pair damping follows);
+    /// Parameters; k_n, zeta, damping and gamma_n may change between steps (the pair damping follows);
     /// a change of integrator takes effect at the next initial_forces() or advance()
     /// (the accelerations carry over, Gear's third derivatives start at zero).
     Params p;
@@ -132,6 +143,11 @@ public:
     /// After positions or the cell lengths were changed from outside (a minimiser): rebuild the
     /// neighbour list if the Verlet-skin criterion asks for it, then initial_forces().
     void refresh_forces();
+
+    /// Mean over the contacts of the last force evaluation (pairs that overlap) of the
+    /// per-pair damping rate 2 zeta sqrt(k_n / m_ij) (whatever p.damping is): the default
+    /// gamma_n of the rate mode. NaN when there is no contact.
+    double mean_pair_damping_rate() const;
 
     /// Total momentum of the fluctuating velocities.
     void momentum(double& px, double& py) const;
@@ -198,8 +214,10 @@ private:
     std::vector<double> m_pft;                  ///< tangential spring force along t = (-n_y, n_x)
     std::vector<double> m_fx, m_fy, m_tq;       ///< net force and torque per grain
     std::vector<double> m_pfx, m_pfy;           ///< per-pair force on i
-    std::vector<double> m_peta;                 ///< per-pair damping eta = 2 zeta sqrt(m_ij k_n)
+    std::vector<double> m_peta;                 ///< per-pair damping eta (2 zeta sqrt(m_ij k_n) or m_ij gamma_n)
     double m_eta_k_n = -1, m_eta_zeta = -1;     ///< the parameters m_peta was computed with
+    double m_eta_gamma_n = -1;
+    Damping m_eta_mode = Damping::per_pair;
     std::vector<double> m_mass, m_inertia;      ///< 1/inv_m, 1/inv_I (no divisions in the loops)
     std::vector<std::uint8_t> m_pflag;          ///< 1 contact, 2 sliding
     std::vector<std::int32_t> m_first;          ///< pairs with i as first: [m_first[i], m_first[i+1])

@@ -274,3 +274,41 @@ TEST_CASE("a homogeneously compressed rectangular lattice has the analytic stres
         CHECK(std::abs(s.force_y()[i]) < 1e-9);
     }
 }
+
+TEST_CASE("with --damping-mode rate the engine's head-on collisions are damped at gamma_n whatever the masses", "[dem][contact][damping]")
+{
+    // Relative motion m_ij x'' = -k_n x - m_ij gamma_n x': the oscillator of analytic() with
+    // beta = gamma_n / 2 and w0 = sqrt(k_n / m_ij) of each pair (see test_dem_contact_law.cpp).
+    const double k_n = 1000, gamma_n = 20, v0 = 0.1, dtf = 0.005;
+    for (Integrator integ : {Integrator::verlet, Integrator::gear}) {
+        for (auto [r1, r2] : {std::pair{0.5, 0.5}, {0.5, 1.5}, {1.5, 1.5}}) {
+            const double m1 = M_PI * r1 * r1, m2 = M_PI * r2 * r2, m_ij = m1 * m2 / (m1 + m2);
+            auto c = two_disks(20, 5, 10, r1, 5 + r1 + r2 + 0.05, 10, r2);
+            c.vx = {v0 * m2 / (m1 + m2), -v0 * m1 / (m1 + m2)}; // zero momentum
+            System s;
+            s.p.k_n = k_n;
+            s.p.zeta = 0.7; // not used in rate mode
+            s.p.damping = Damping::rate;
+            s.p.gamma_n = gamma_n;
+            s.p.mu = 0;
+            s.p.integrator = integ;
+            s.p.dt = dtf * std::sqrt(M_PI * 0.25 / k_n);
+            s.load(c);
+            bool in_contact = false, done = false;
+            for (int k = 0; k < 400000 && !done; ++k) {
+                s.advance();
+                const bool now = s.obs.contacts > 0 && s.obs.sum_fn > 0;
+                done = in_contact && !now;
+                in_contact = now;
+            }
+            REQUIRE(done);
+            const double restitution = (s.grain(at(s, 2)).vx - s.grain(at(s, 1)).vx) / v0;
+            const double w0 = std::sqrt(k_n / m_ij), beta = gamma_n / 2, w = std::sqrt(w0 * w0 - beta * beta);
+            const double tc = (M_PI - std::atan2(2 * beta * w, w * w - beta * beta)) / w;
+            const double e = std::exp(-beta * tc) * (std::cos(w * tc) - beta / w * std::sin(w * tc));
+            INFO("integrator " << integrator_name(integ) << " radii " << r1 << " " << r2);
+            // exact up to the integrator's error at this small step (as the per-pair test)
+            CHECK(restitution == Approx(-e).margin(2e-3));
+        }
+    }
+}

@@ -151,3 +151,67 @@ TEST_CASE("the relative velocity is that of the total (affine plus fluctuating) 
     const RelativeVelocity again = relative_velocity(vxj - vxi, vyj - vyi, ex, ey, dx, dy, nx, ny, ai, wi, aj, wj);
     CHECK(again.v_n == v.v_n);
 }
+
+namespace {
+
+/// The relative motion of a head-on pair under the law with a given eta (any masses):
+/// m_ij delta'' = -f_n, fine velocity Verlet in the test. With attractive = true the raw
+/// spring-dashpot force k_n delta - eta v_n is used (no max(0, .)) and the contact ends when
+/// the overlap returns to 0; otherwise it ends when the law's force vanishes.
+double rate_collision(double m_ij, double eta, bool attractive)
+{
+    const double k_n = 1000, v0 = 0.1;
+    const LawParams law{k_n, k_n, 0.0};
+    const double dt = 1e-6 * std::sqrt(m_ij / k_n) * 2 * M_PI;
+    auto force = [&](double d, double dd) {
+        if (attractive) return k_n * d + eta * dd;
+        return hooke_coulomb(law, d > 0 ? 1.0 : 0.0, d > 0 ? d : 0.0, -dd, 0, 0, eta, 0).f_n;
+    };
+    double delta = 0, ddelta = v0;
+    double acc = -force(delta, ddelta) / m_ij;
+    bool touched = false;
+    for (;;) {
+        const double half = ddelta + 0.5 * dt * acc;
+        delta += dt * half;
+        acc = -force(delta, half) / m_ij;
+        ddelta = half + 0.5 * dt * acc;
+        if (delta > 0) touched = true;
+        if (attractive ? (touched && delta <= 0) : (touched && force(delta, ddelta) <= 0)) break;
+    }
+    return -ddelta / v0;
+}
+
+} // namespace
+
+TEST_CASE("in the fixed-rate variant eta = m_ij gamma_n and the per-pair law's rate is 2 zeta sqrt(k_n / m_ij)", "[dem][law][damping]")
+{
+    const double gamma_n = 12.5, mi = 2.0, mj = 5.0, m_ij = mi * mj / (mi + mj), zeta = 0.7, k_n = 1000;
+    CHECK(damping_eta_rate(gamma_n, 1 / mi, 1 / mj) == Approx(m_ij * gamma_n).epsilon(1e-14));
+    CHECK(damping_rate_per_pair(zeta, k_n, 1 / mi, 1 / mj) == Approx(2 * zeta * std::sqrt(k_n / m_ij)).epsilon(1e-14));
+    // the per-pair eta divided by m_ij is that rate
+    CHECK(damping_eta(2 * zeta * std::sqrt(k_n), 1 / mi, 1 / mj) / m_ij ==
+          Approx(damping_rate_per_pair(zeta, k_n, 1 / mi, 1 / mj)).epsilon(1e-14));
+}
+
+TEST_CASE("at a fixed damping rate a head-on collision has the restitution of the oscillator damped at gamma_n", "[dem][law][damping]")
+{
+    // m_ij x'' = -k_n x - m_ij gamma_n x'  <=>  x'' + gamma_n x' + w0^2 x = 0,  w0^2 = k_n / m_ij:
+    // beta = gamma_n / 2, w = sqrt(w0^2 - beta^2), x = (v0 / w) e^(-beta t) sin(w t).
+    // Back at x = 0 (t = pi / w): e = exp(-beta pi / w) = exp(-pi gamma_n / sqrt(4 w0^2 - gamma_n^2)).
+    // The law's force is never attractive: the contact ends earlier, where k_n x + m_ij gamma_n x'
+    // = -m_ij x'' vanishes, tan(w t) = 2 beta w / (beta^2 - w^2), and
+    // e = -e^(-beta tc) (cos w tc - (beta / w) sin w tc).
+    const double k_n = 1000, gamma_n = 20;
+    for (double m_ij : {M_PI * 0.125, M_PI * 9 / 8.0 / 2, 2.0}) { // d = 1 on both, d = 3 on both, uneven
+        const double w0 = std::sqrt(k_n / m_ij), beta = gamma_n / 2, w = std::sqrt(w0 * w0 - beta * beta);
+        const double e_x0 = std::exp(-M_PI * gamma_n / std::sqrt(4 * w0 * w0 - gamma_n * gamma_n));
+        const double tc = (M_PI - std::atan2(2 * beta * w, w * w - beta * beta)) / w;
+        const double e_force = -std::exp(-beta * tc) * (std::cos(w * tc) - beta / w * std::sin(w * tc));
+        const double eta = damping_eta_rate(gamma_n, 0.5 / m_ij, 0.5 / m_ij); // any masses with this m_ij
+        INFO("m_ij " << m_ij);
+        // the test's own integration step is 1e-6 of a period: errors of that order
+        CHECK(rate_collision(m_ij, eta, true) == Approx(e_x0).epsilon(1e-5));
+        CHECK(rate_collision(m_ij, eta, false) == Approx(e_force).epsilon(1e-5));
+        CHECK(e_force > e_x0); // the attractive tail would slow the separation further
+    }
+}

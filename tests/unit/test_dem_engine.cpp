@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "core/random.hpp"
@@ -319,4 +320,99 @@ TEST_CASE("the biaxial protocol holds sigma_xx at sigma3 and compresses at the s
     CHECK(rows[last + 2] == Approx(run.st.strain_rate * rows[last + 1]).epsilon(1e-9));
     CHECK(rows[last + 2] >= 0.01);
     CHECK(rows[last + 7] > 0.1); // deviator built up
+}
+
+TEST_CASE("--damping-mode rate takes by default the mean per-pair damping rate over the loaded contacts", "[dem][biaxial][damping]")
+{
+    io::Configuration c = prepare(small_preparation()).config;
+    // Brute force over all pairs (minimum image), independent of the neighbour list.
+    const double zeta = 0.7, k_n = 1000, Lx = c.box.lx(), Ly = c.box.ly();
+    double sum = 0;
+    int contacts = 0;
+    for (std::size_t i = 0; i < c.size(); ++i)
+        for (std::size_t j = i + 1; j < c.size(); ++j) {
+            double dx = c.x[j] - c.x[i], dy = c.y[j] - c.y[i];
+            dx -= Lx * std::round(dx / Lx);
+            dy -= Ly * std::round(dy / Ly);
+            if (std::hypot(dx, dy) >= c.radius[i] + c.radius[j]) continue;
+            const double mi = M_PI * c.radius[i] * c.radius[i], mj = M_PI * c.radius[j] * c.radius[j];
+            sum += 2 * zeta * std::sqrt(k_n * (mi + mj) / (mi * mj));
+            ++contacts;
+        }
+    REQUIRE(contacts > 100);
+    BiaxialPhysics ph;
+    ph.damping = Damping::rate;
+    BiaxialRun run;
+    run.start(c, ph);
+    CHECK(run.sys.p.damping == Damping::rate);
+    // the same sum in another order: rounding only
+    CHECK(run.sys.p.gamma_n == Approx(sum / contacts).epsilon(1e-12));
+    // an explicit rate is taken as given; per-pair mode (the default) keeps gamma_n = 0
+    ph.gamma_n = 17.25;
+    run.start(c, ph);
+    CHECK(run.sys.p.gamma_n == 17.25);
+    BiaxialRun per_pair;
+    per_pair.start(c, BiaxialPhysics{});
+    CHECK(per_pair.sys.p.damping == Damping::per_pair);
+    CHECK(per_pair.sys.p.gamma_n == 0);
+    // and rejects a rate without the mode, or a negative one
+    BiaxialPhysics bad;
+    bad.gamma_n = 3;
+    CHECK_THROWS_WITH(run.start(c, bad), Catch::Contains("--gamma-n needs --damping-mode rate"));
+    bad.damping = Damping::rate;
+    bad.gamma_n = -1;
+    CHECK_THROWS_WITH(run.start(c, bad), Catch::Contains("--gamma-n must not be negative"));
+}
+
+TEST_CASE("a rate-damped run differs from the per-pair one and resumes from a checkpoint bit-identically", "[dem][checkpoint][damping]")
+{
+    auto rate = [](System s) {
+        s.p.damping = Damping::rate;
+        s.p.gamma_n = 15;
+        s.initial_forces();
+        return s;
+    };
+    BiaxialState st;
+    st.inertial = 1e-3; st.sigma3 = 1; st.strain_rate = 1e-5;
+    for (Integrator integ : {Integrator::gear, Integrator::verlet}) {
+        System full = rate(driven(integ, 1500)), per_pair = driven(integ, 1500);
+        for (int k = 0; k < 400; ++k) {
+            full.advance();
+            per_pair.advance();
+        }
+        System half = rate(driven(integ, 1500));
+        for (int k = 0; k < 170; ++k) half.advance();
+        System resumed;
+        decode_checkpoint(encode_checkpoint(half, st), "mem", resumed, st);
+        CHECK(resumed.p.damping == Damping::rate);
+        CHECK(resumed.p.gamma_n == 15);
+        for (int k = 170; k < 400; ++k) resumed.advance();
+        INFO(integrator_name(integ));
+        CHECK(same_state(full, resumed));
+        CHECK_FALSE(same_state(full, per_pair));
+    }
+}
+
+TEST_CASE("the checkpoint writer and reader refuse an unknown damping mode or a bad gamma_n, naming the field", "[dem][checkpoint][damping]")
+{
+    System s = driven(Integrator::gear, 200);
+    BiaxialState st;
+    st.inertial = 1e-3; st.sigma3 = 1; st.strain_rate = 1e-5;
+    System bad = s;
+    bad.p.gamma_n = -1;
+    CHECK_THROWS_WITH(encode_checkpoint(bad, st), Catch::Contains("checkpoint field 'gamma_n' must be non-negative"));
+    bad.p.gamma_n = std::nan("");
+    CHECK_THROWS_WITH(encode_checkpoint(bad, st), Catch::Contains("checkpoint field 'gamma_n'"));
+    bad.p.gamma_n = 1;
+    bad.p.damping = static_cast<Damping>(7);
+    CHECK_THROWS_WITH(encode_checkpoint(bad, st), Catch::Contains("checkpoint field 'damping' is not a known damping mode"));
+    // the version is 2; 1 is still read (per-pair), 3 is not
+    std::string bytes = encode_checkpoint(s, st);
+    std::uint32_t ver;
+    std::memcpy(&ver, bytes.data() + 8, 4);
+    CHECK(ver == 2);
+    ver = 3;
+    std::memcpy(bytes.data() + 8, &ver, 4);
+    System r;
+    CHECK_THROWS_WITH(decode_checkpoint(bytes, "x", r, st), Catch::Contains("unsupported checkpoint version 3"));
 }
