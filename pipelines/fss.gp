@@ -10,9 +10,11 @@ set xlabel 'cell edge L / D_{max}'
 set key top left
 d = dir.'/'
 set ylabel 'length / D_{max}'
+set logscale y
 plot d.'Lsat_over_Dmax.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'L*_{sat} (shear)', \
      d.'band_width_over_Dmax.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'band width (FWHM)', \
      d.'cell_over_Dmax.dat' u 1:($2/2) w l dt 2 lc rgb '#888888' t 'L / 2'
+unset logscale y
 set ylabel 'ρ'
 plot d.'rho_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ρ_v', \
      d.'rho_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ρ_s'
