@@ -22,11 +22,14 @@ nc = STATS_blocks
 set xlabel 'L Δ^{ν_s}'
 set ylabel '⟨δγ⟩ L^{ρ_s}'
 set title '(b) collapse of the unsaturated curves' font ',10'
-set key top left title sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g\n%s", rho, rhoe, nu, nue, ec, ece, errs) font ',8'
+# Wide ranges of L Δ^ν (a large ν_s) need powers of ten on the axis.
+set format x '10^{%L}'
+set key bottom right title sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g\n%s", rho, rhoe, nu, nue, ec, ece, errs) font ',8'
 plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? 0.85*i/(nc-1.0) : 0) \
      title (word(du, i + 1) eq '1' ? sprintf('Δ = %.2g', real(word(dl, i + 1))) : ''), \
      for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? NaN : $4):5 w yerrorlines pt 6 ps 0.6 dt 2 lc rgb '#888888' \
      title (word(du, i + 1) eq '1' ? '' : sprintf('Δ = %.2g, not fitted', real(word(dl, i + 1))))
+set format x '% h'
 unset logscale
 unset grid
 unset key

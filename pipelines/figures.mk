@@ -80,6 +80,14 @@ P_PREP := --method fire
 P_N := 10000
 P_MAP_LEVEL := 5
 P_THREADS := 1
+# The study leaves out the triangles that touch a rattler: with them, their cage
+# motion swamps the correlations (bench/results/systematics.txt: on 16 x 10 000 the
+# null ratios rise from 1.30 and 1.07 to 1.68 and 1.32, both ways of dropping them
+# agree, and nu_v becomes determined). sys keeps the method's choice as the
+# systematics baseline.
+ifneq ($(P_BASE),sys)
+P_RATTLERS := drop-triangles
+endif
 ifeq ($(P_BASE),paper)
 P_NSAMP := 50
 P_BIG_N := 45000
@@ -128,6 +136,8 @@ P_BIG_MAP_LEVEL := 4
 P_THREADS := 1
 P_INTEGRATOR := verlet
 P_DT := 0.3
+# As the paper scale: the triangles touching a rattler left out.
+P_RATTLERS := drop-triangles
 else ifneq ($(filter acc-%,$(P_BASE)),)
 # The exponent accuracy benchmark (make bench-accuracy-exponents): SCALE=acc-INTEGRATOR-C
 # runs the paper's physics on 16 samples of 2 500 grains (shared by every setting)
