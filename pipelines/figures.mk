@@ -202,7 +202,7 @@ $(P_SAMPLE_DIR)/$1.gran: | $(call P_T,prepare)
 $(P_SAMPLE_DIR)/$1.info: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,convert)
 	$(BIN)/gran-convert --info $$< -o $$@
 $(P_O)/run/$1/curve.txt: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,biaxial)
-	rm -rf $(P_O)/run/$1 && mkdir -p $(P_O)/run/$1/ckpt
+	@mkdir -p $(P_O)/run/$1
 	$$(LAUNCH) bash pipelines/pass1.sh $(BIN) $$< $(P_O)/run/$1 $(P_EPS) $(P_CURVE_EVERY) $(P_CKPT_EVERY) \
 	    "$(P_KEEP_UNTIL)" "$(P_KEEP_EVERY)" $(P_THREADS) $(P_DEM)
 endef

@@ -54,6 +54,24 @@ if [ "$mode" = --bench ]; then
     fi
     exit 0
 fi
+if [ "$mode" = --slurm ]; then
+    # `make deps-slurm`, and `make test-slurm` first: a real Slurm for the cluster routes'
+    # test (tests/slurm_test.sh starts a private one; no service is enabled or started).
+    SLURM_PACKAGES=(slurmctld slurmd slurm-client munge)
+    have_slurm() { local t; for t in slurmctld slurmd sbatch srun squeue scancel scontrol sinfo munged mungekey flock; do
+        command -v "$t" > /dev/null || [ -x "/usr/sbin/$t" ] || return 1; done; }
+    have_slurm && exit 0
+    if [ "$(id -u)" = 0 ]; then
+        echo "deps: installing ${SLURM_PACKAGES[*]}" >&2
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get install -y -qq --no-install-recommends "${SLURM_PACKAGES[@]}" >&2 ||
+            { apt-get update -qq && apt-get install -y -qq --no-install-recommends "${SLURM_PACKAGES[@]}" >&2; }
+        have_slurm || { echo "deps: Slurm still missing after installing ${SLURM_PACKAGES[*]}" >&2; exit 1; }
+    else
+        echo "deps: Slurm is not installed; as root: apt-get install ${SLURM_PACKAGES[*]}" >&2; exit 1
+    fi
+    exit 0
+fi
 if [ "$mode" = --fuzz ]; then
     # Only for `make fuzz`: clang's libFuzzer and sanitizer runtimes.
     command -v clang++ >/dev/null && compgen -G "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a" >/dev/null \
