@@ -57,8 +57,8 @@ fi
 if [ "$mode" = --slurm ]; then
     # `make deps-slurm`, and `make test-slurm` first: a real Slurm for the cluster routes'
     # test (tests/slurm_test.sh starts a private one; no service is enabled or started).
-    SLURM_PACKAGES=(slurmctld slurmd slurm-client munge)
-    have_slurm() { local t; for t in slurmctld slurmd sbatch srun squeue scancel scontrol sinfo munged mungekey flock; do
+    SLURM_PACKAGES=(slurmctld slurmd slurm-client munge procps)
+    have_slurm() { local t; for t in slurmctld slurmd sbatch srun squeue scancel scontrol sinfo munged mungekey flock ps pgrep; do
         command -v "$t" > /dev/null || [ -x "/usr/sbin/$t" ] || return 1; done; }
     have_slurm && exit 0
     if [ "$(id -u)" = 0 ]; then
