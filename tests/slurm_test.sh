@@ -111,8 +111,8 @@ grep -q ": 2 pass-1 tasks, 2 window tasks (20 windows)" "$tmp/submit1.log" && [ 
 run2=$tmp/array/out/run/s02
 # Catch sample s02's gran-biaxial (array task 1), freeze it once it has written a kept
 # checkpoint, and cancel the task: Slurm sends SIGCONT and SIGTERM to its processes.
-pid="" caught=0
-for _ in $(seq 3000); do
+pid="" caught=0 deadline=$(($(date +%s) + 600))
+while [ "$(date +%s)" -lt "$deadline" ]; do
     [ -n "$pid" ] || pid=$(pgrep -f "gran-biaxial $tmp/array/out/samples/s02.gran" | head -1 || true)
     if [ -n "$pid" ] && kill -STOP "$pid" 2> /dev/null; then
         if [ "$(awk '!/^#/ && NF' "$run2/ckpt/index.txt" 2> /dev/null | wc -l)" -ge 2 ]; then caught=1; break; fi
