@@ -121,7 +121,8 @@ if [ "$status" = 1 ]; then
     echo "  pass 1:  $(( $(field pass1 | wc -w) - n1 )) of $(field pass1 | wc -w) samples done"
     echo "  windows: $(( $(field window | wc -w) - nw )) of $(field window | wc -w) done; at eps_cs: $(( $(field cswindow | wc -w) - n3 )) of $(field cswindow | wc -w)"
     [ "$final" = 0 ] && echo "  $goal: up to date" || echo "  $goal: to be made"
-    q=$(command -v squeue > /dev/null && queued)
+    q=""
+    ! command -v squeue > /dev/null || q=$(queued)
     [ -z "$q" ] && echo "  no job of this study in the queue" || { echo "  in the queue (id name state time limit reason):"; sed 's/^/    /' <<< "$q"; }
     exit 0
 fi
