@@ -232,7 +232,7 @@ $(P_SAMPLE_DIR)/$1.gran: | $(call P_T,prepare)
 $(P_SAMPLE_DIR)/$1.info: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,convert)
 	$(BIN)/gran-convert --info $$< -o $$@
 $(P_RUN)/$1/curve.txt: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,biaxial)
-	rm -rf $(P_RUN)/$1 && mkdir -p $(P_RUN)/$1/ckpt
+	@mkdir -p $(P_RUN)/$1
 	$$(LAUNCH) bash pipelines/pass1.sh $(BIN) $$< $(P_RUN)/$1 $(P_EPS) $(P_CURVE_EVERY) $(P_CKPT_EVERY) \
 	    "$(P_KEEP_UNTIL)" "$(P_KEEP_EVERY)" $(P_THREADS) $(P_DEM)
 endef
