@@ -1,4 +1,4 @@
-# Studies over scales: each runs one variant scale per setting (pipelines/variants.mk:
+# Studies over scales: each runs one variant scale per setting (pipelines/variants.inc:
 # SCALE=BASE_PARAM_VALUE) through its summary, then compares the summaries.
 #
 #   make sweep PARAM=inertial VALUES="2e-5 5e-5 2e-4 1e-3"   figures/sweep-inertial/
@@ -32,7 +32,7 @@ s_scale = $(if $(filter $2,$(S_BASE_VALUE_$1)),$(STUDY_BASE),$(STUDY_BASE)_$1_$2
 s_check = $(foreach s,$1,$(eval S_ERR := $(shell $(S_ASK) SCALE=$s pipe-check 2>&1 >/dev/null | \
     sed -n 's/.*\*\*\* \(.*\)\.  Stop\./\1/p'))$(if $(S_ERR),$(error $(S_ERR))))
 
-.PHONY: sweep fss systematics study-runs study-cost
+.PHONY: sweep fss systematics study-runs
 # One scale through its summary (S_RUN: the scales, from the targets below).
 S_RUN ?=
 .PHONY: $(S_RUN:%=study-run-%)
