@@ -394,21 +394,31 @@ void System::index_pairs()
         m_amax = std::max(m_amax, g.a);
         m_amin = std::min(m_amin, g.a);
     }
-    m_first.assign(n + 1, 0);
-    m_second_begin.assign(n + 1, 0);
+    // Incidences: each grain's pairs in a fixed order, those where it is first (by k) then
+    // those where it is second (by k), in one contiguous range [m_inc[i], m_inc[i+1]). The pair
+    // loop writes each pair's force into its two slots (+F on i, -F on j), so the per-grain
+    // pass reads one contiguous range: fx + (-F) is fx - F exactly, the order is unchanged.
+    m_inc.assign(n + 1, 0);
+    std::vector<std::int32_t> nfirst(n, 0);
     for (std::size_t k = 0; k < np; ++k) {
-        m_first[m_pi[k] + 1]++;
-        m_second_begin[m_pj[k] + 1]++;
+        nfirst[m_pi[k]]++;
+        m_inc[m_pi[k] + 1]++;
+        m_inc[m_pj[k] + 1]++;
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        m_first[i + 1] += m_first[i];
-        m_second_begin[i + 1] += m_second_begin[i];
+    for (std::size_t i = 0; i < n; ++i) m_inc[i + 1] += m_inc[i];
+    m_slot_i.resize(np);
+    m_slot_j.resize(np);
+    {
+        std::vector<std::int32_t> fill_first(m_inc.begin(), m_inc.end() - 1), fill_second(n);
+        for (std::size_t i = 0; i < n; ++i) fill_second[i] = m_inc[i] + nfirst[i];
+        for (std::size_t k = 0; k < np; ++k) {
+            m_slot_i[k] = fill_first[m_pi[k]]++;
+            m_slot_j[k] = fill_second[m_pj[k]]++;
+        }
     }
-    m_second.resize(np);
-    std::vector<std::int32_t> fill(m_second_begin.begin(), m_second_begin.end() - 1);
-    for (std::size_t k = 0; k < np; ++k) m_second[fill[m_pj[k]]++] = static_cast<std::int32_t>(k);
-    m_pfx.assign(np, 0);
-    m_pfy.assign(np, 0);
+    m_incx.assign(2 * np, 0);
+    m_incy.assign(2 * np, 0);
+    m_inct.assign(2 * np, 0);
     m_pflag.assign(np, 0);
     m_mass.resize(n);
     m_inertia.resize(n);
@@ -437,6 +447,20 @@ void System::refresh_damping()
     m_eta_zeta = p.zeta;
     m_eta_gamma_n = p.gamma_n;
     m_eta_mode = p.damping;
+}
+
+std::vector<double> System::pair_fx() const
+{
+    std::vector<double> f(m_pi.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incx[m_slot_i[k]];
+    return f;
+}
+
+std::vector<double> System::pair_fy() const
+{
+    std::vector<double> f(m_pi.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incy[m_slot_i[k]];
+    return f;
 }
 
 double System::mean_pair_damping_rate() const
@@ -494,8 +518,9 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     const std::int32_t* PI = m_pi.data();
     const std::int32_t* PJ = m_pj.data();
     double* FT = m_pft.data();
-    double* PFX = m_pfx.data();
-    double* PFY = m_pfy.data();
+    const std::int32_t* SI = m_slot_i.data();
+    const std::int32_t* SJ = m_slot_j.data();
+    double *IX = m_incx.data(), *IY = m_incy.data(), *IT = m_inct.data();
     std::uint8_t* FLAG = m_pflag.data();
     Grain* G = m_g.data();
     const double* ETA = m_peta.data();
@@ -570,9 +595,14 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 for (int l = 0; l < m; ++l) {
                     const std::size_t k = g + l;
                     FT[k] = oft[l];
-                    PFX[k] = ofx[l];
-                    PFY[k] = ofy[l];
                     FLAG[k] = static_cast<std::uint8_t>(ofl[l]);
+                    const std::int32_t si = SI[k], sj = SJ[k];
+                    IX[si] = ofx[l];
+                    IY[si] = ofy[l];
+                    IT[si] = oft[l];
+                    IX[sj] = -ofx[l];
+                    IY[sj] = -ofy[l];
+                    IT[sj] = oft[l];
                 }
             }
             double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0, bad_ratio = 0;
@@ -597,10 +627,8 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             o[0] = sxx; o[1] = syy; o[2] = sxy; o[3] = el; o[4] = sfn;
             o[5] = nc; o[6] = ns; o[7] = bad; o[8] = bad_ratio;
         }
-        // Per grain, in a fixed order: pairs where it is first (contiguous), then where it is second.
-        const std::int32_t* FIRST = m_first.data();
-        const std::int32_t* SB = m_second_begin.data();
-        const std::int32_t* SE = m_second.data();
+        // Per grain, in a fixed order: its incidences (pairs where it is first, then second).
+        const std::int32_t* INC = m_inc.data();
         double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbg); ++b) {
@@ -608,16 +636,10 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1, ke = 0;
             for (std::size_t i = i0; i < i1; ++i) {
                 double fx = 0, fy = 0, t = 0;
-                for (std::int32_t k = FIRST[i]; k < FIRST[i + 1]; ++k) {
-                    fx += PFX[k];
-                    fy += PFY[k];
-                    t += FT[k];
-                }
-                for (std::int32_t q = SB[i]; q < SB[i + 1]; ++q) {
-                    const std::int32_t k = SE[q];
-                    fx -= PFX[k];
-                    fy -= PFY[k];
-                    t += FT[k];
+                for (std::int32_t q = INC[i]; q < INC[i + 1]; ++q) {
+                    fx += IX[q];
+                    fy += IY[q];
+                    t += IT[q];
                 }
                 Grain& g = G[i];
                 FX[i] = fx;

@@ -182,8 +182,8 @@ public:
     const std::vector<double>& pair_ft() const { return m_pft; }
     /// Per-pair force on pair_i()[k] from pair_j()[k] of the last evaluation, and its contact
     /// flag (1 contact, 2 sliding).
-    const std::vector<double>& pair_fx() const { return m_pfx; }
-    const std::vector<double>& pair_fy() const { return m_pfy; }
+    std::vector<double> pair_fx() const;
+    std::vector<double> pair_fy() const;
     const std::vector<std::uint8_t>& pair_flag() const { return m_pflag; }
 
     /// The arrays of the state (for checkpoints), and the inverse: takes them (with p,
@@ -213,16 +213,15 @@ private:
     std::vector<std::int32_t> m_pi, m_pj;
     std::vector<double> m_pft;                  ///< tangential spring force along t = (-n_y, n_x)
     std::vector<double> m_fx, m_fy, m_tq;       ///< net force and torque per grain
-    std::vector<double> m_pfx, m_pfy;           ///< per-pair force on i
     std::vector<double> m_peta;                 ///< per-pair damping eta (2 zeta sqrt(m_ij k_n) or m_ij gamma_n)
     double m_eta_k_n = -1, m_eta_zeta = -1;     ///< the parameters m_peta was computed with
     double m_eta_gamma_n = -1;
     Damping m_eta_mode = Damping::per_pair;
     std::vector<double> m_mass, m_inertia;      ///< 1/inv_m, 1/inv_I (no divisions in the loops)
     std::vector<std::uint8_t> m_pflag;          ///< 1 contact, 2 sliding
-    std::vector<std::int32_t> m_first;          ///< pairs with i as first: [m_first[i], m_first[i+1])
-    std::vector<std::int32_t> m_second_begin;   ///< CSR of pairs with i as second
-    std::vector<std::int32_t> m_second;
+    std::vector<std::int32_t> m_inc;            ///< grain i's incidence slots: [m_inc[i], m_inc[i+1])
+    std::vector<std::int32_t> m_slot_i, m_slot_j; ///< per pair: its slot on i (first) and on j (second)
+    std::vector<double> m_incx, m_incy, m_inct; ///< per slot: force on the grain, tangential force
     double m_amax = 0, m_amin = 0;
     std::vector<double> m_block;                ///< per-block partial sums (fixed block size)
     ThreadGovernor m_gov;
