@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -40,6 +41,42 @@ inline double wrap_half(double d)
     else if (d < -0.5) d += 1.0;
     return d;
 }
+
+#if defined(__AVX512F__)
+// Eight doubles as one AVX-512 register (GCC vector extension: no intrinsics, whose
+// headers trip GCC 12's -Wmaybe-uninitialized).
+typedef double v8d __attribute__((vector_size(64)));
+typedef long long v8i __attribute__((vector_size(64)));
+
+/// Fields 0..5 (sx sy vx vy w a) of the 8 grains G[idx[0..7]], each field as one vector:
+/// the 8 records (one 64-byte line each) are loaded whole and transposed in registers,
+/// 8 loads and 22 shuffles instead of 48 scalar loads and stores. Pure data movement, so
+/// the values are those of the scalar gather, bit for bit.
+inline void gather_fields(const Grain* G, const std::int32_t* idx, v8d f[6])
+{
+    static_assert(sizeof(Grain) == 64 && alignof(Grain) == 64); // fields as declared: Motion, then a
+    v8d r[8];
+    for (int l = 0; l < 8; ++l) std::memcpy(&r[l], &G[idx[l]], sizeof(v8d));
+    // Element e of the result takes element e of the mask from (a, b) concatenated.
+    const v8i lo = {0, 8, 2, 10, 4, 12, 6, 14}, hi = {1, 9, 3, 11, 5, 13, 7, 15};
+    const v8i even = {0, 1, 4, 5, 8, 9, 12, 13}, odd = {2, 3, 6, 7, 10, 11, 14, 15};
+    // pairs of rows interleaved, then 128-bit blocks regrouped twice
+    const v8d t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
+    const v8d t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
+    const v8d t4 = __builtin_shuffle(r[4], r[5], lo), t5 = __builtin_shuffle(r[4], r[5], hi);
+    const v8d t6 = __builtin_shuffle(r[6], r[7], lo), t7 = __builtin_shuffle(r[6], r[7], hi);
+    const v8d u0 = __builtin_shuffle(t0, t2, even), u1 = __builtin_shuffle(t0, t2, odd);
+    const v8d u2 = __builtin_shuffle(t1, t3, even), u3 = __builtin_shuffle(t1, t3, odd);
+    const v8d u4 = __builtin_shuffle(t4, t6, even), u5 = __builtin_shuffle(t4, t6, odd);
+    const v8d u6 = __builtin_shuffle(t5, t7, even), u7 = __builtin_shuffle(t5, t7, odd);
+    f[0] = __builtin_shuffle(u0, u4, even); // sx
+    f[4] = __builtin_shuffle(u0, u4, odd);  // w
+    f[2] = __builtin_shuffle(u1, u5, even); // vx
+    f[1] = __builtin_shuffle(u2, u6, even); // sy
+    f[5] = __builtin_shuffle(u2, u6, odd);  // a
+    f[3] = __builtin_shuffle(u3, u7, even); // vy
+}
+#endif
 
 std::string number(double v)
 {
@@ -416,9 +453,9 @@ void System::index_pairs()
             m_slot_j[k] = fill_second[m_pj[k]]++;
         }
     }
-    m_incx.assign(2 * np, 0);
-    m_incy.assign(2 * np, 0);
-    m_inct.assign(2 * np, 0);
+    m_incx.assign(m_inc[n], 0);
+    m_incy.assign(m_inc[n], 0);
+    m_inct.assign(m_inc[n], 0);
     m_pflag.assign(np, 0);
     m_mass.resize(n);
     m_inertia.resize(n);
@@ -534,8 +571,9 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbp); ++b) {
             const std::size_t k0 = b * pair_block, k1 = std::min(np, k0 + pair_block);
-            // Groups of `lanes` pairs: their grain data is gathered with scalar loads into short
-            // arrays (hardware gathers are slow), then a branch-free body runs as vectors. Each
+            // Groups of `lanes` pairs: their grain data is gathered into short arrays (whole records
+            // transposed in registers with AVX-512, else scalar loads; hardware gathers are slow),
+            // then a branch-free body runs as vectors. Each
             // lane keeps its own partial sums, so the order of every addition is fixed by the
             // source: the same result for any vector width and any thread count.
             alignas(64) double acc_xx[lanes] = {}, acc_yy[lanes] = {}, acc_xy[lanes] = {}, acc_el[lanes] = {},
@@ -544,25 +582,46 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 const int m = static_cast<int>(std::min<std::size_t>(lanes, k1 - g));
                 alignas(64) double gdx[lanes], gdy[lanes], gdvx[lanes], gdvy[lanes], gai[lanes], gaj[lanes],
                     gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
-                for (int l = 0; l < m; ++l) {
-                    const std::size_t k = g + l;
-                    const Grain& gi = G[PI[k]];
-                    const Grain& gj = G[PJ[k]];
-                    gdx[l] = gj.sx - gi.sx;
-                    gdy[l] = gj.sy - gi.sy;
-                    gdvx[l] = gj.vx - gi.vx;
-                    gdvy[l] = gj.vy - gi.vy;
-                    gai[l] = gi.a;
-                    gaj[l] = gj.a;
-                    gwi[l] = gi.w;
-                    gwj[l] = gj.w;
-                    gft[l] = FT[k];
-                    geta[l] = ETA[k];
-                }
-                for (int l = m; l < lanes; ++l) { // padding lanes: apart, no contact
-                    gdx[l] = gdy[l] = 0.25;
-                    gdvx[l] = gdvy[l] = gwi[l] = gwj[l] = gft[l] = geta[l] = 0;
-                    gai[l] = gaj[l] = 1e-6;
+#if defined(__AVX512F__)
+                static_assert(lanes == 8);
+                if (m == lanes) {
+                    v8d fi[6], fj[6];
+                    gather_fields(G, PI + g, fi);
+                    gather_fields(G, PJ + g, fj);
+                    const v8d d[4] = {fj[0] - fi[0], fj[1] - fi[1], fj[2] - fi[2], fj[3] - fi[3]};
+                    std::memcpy(gdx, &d[0], sizeof(v8d));
+                    std::memcpy(gdy, &d[1], sizeof(v8d));
+                    std::memcpy(gdvx, &d[2], sizeof(v8d));
+                    std::memcpy(gdvy, &d[3], sizeof(v8d));
+                    std::memcpy(gwi, &fi[4], sizeof(v8d));
+                    std::memcpy(gwj, &fj[4], sizeof(v8d));
+                    std::memcpy(gai, &fi[5], sizeof(v8d));
+                    std::memcpy(gaj, &fj[5], sizeof(v8d));
+                    std::memcpy(gft, FT + g, sizeof(v8d));
+                    std::memcpy(geta, ETA + g, sizeof(v8d));
+                } else
+#endif
+                {
+                    for (int l = 0; l < m; ++l) {
+                        const std::size_t k = g + l;
+                        const Grain& gi = G[PI[k]];
+                        const Grain& gj = G[PJ[k]];
+                        gdx[l] = gj.sx - gi.sx;
+                        gdy[l] = gj.sy - gi.sy;
+                        gdvx[l] = gj.vx - gi.vx;
+                        gdvy[l] = gj.vy - gi.vy;
+                        gai[l] = gi.a;
+                        gaj[l] = gj.a;
+                        gwi[l] = gi.w;
+                        gwj[l] = gj.w;
+                        gft[l] = FT[k];
+                        geta[l] = ETA[k];
+                    }
+                    for (int l = m; l < lanes; ++l) { // padding lanes: apart, no contact
+                        gdx[l] = gdy[l] = 0.25;
+                        gdvx[l] = gdvy[l] = gwi[l] = gwj[l] = gft[l] = geta[l] = 0;
+                        gai[l] = gaj[l] = 1e-6;
+                    }
                 }
                 alignas(64) double oft[lanes], ofx[lanes], ofy[lanes], ofl[lanes];
                 for (int l = 0; l < lanes; ++l) {
