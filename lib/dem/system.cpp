@@ -486,6 +486,24 @@ void System::refresh_damping()
     m_eta_mode = p.damping;
 }
 
+void System::refresh_net_forces() const
+{
+    if (!m_net_stale) return;
+    // The sums of the per-grain pass, in its order: the same bits.
+    for (std::size_t i = 0; i < size(); ++i) {
+        double fx = 0, fy = 0, t = 0;
+        for (std::int32_t q = m_inc[i]; q < m_inc[i + 1]; ++q) {
+            fx += m_incx[q];
+            fy += m_incy[q];
+            t += m_inct[q];
+        }
+        m_fx[i] = fx;
+        m_fy[i] = fy;
+        m_tq[i] = m_g[i].a * t;
+    }
+    m_net_stale = false;
+}
+
 std::vector<double> System::pair_fx() const
 {
     std::vector<double> f(m_pi.size());
@@ -648,7 +666,9 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     acc_fn[l] += f.f_n;
                     acc_nc[l] += q.c;
                     acc_ns[l] += f.sliding;
-                    const double ov = q.delta / (gai[l] < gaj[l] ? gai[l] : gaj[l]);
+                    // overlap beyond lim of the smaller radius, without a division (the rare
+                    // path below measures the ratio)
+                    const double ov = q.delta - lim * (gai[l] < gaj[l] ? gai[l] : gaj[l]);
                     acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
                 }
                 for (int l = 0; l < m; ++l) {
@@ -671,7 +691,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 nc += acc_nc[l]; ns += acc_ns[l];
                 ovmax = std::max(ovmax, acc_ov[l]);
             }
-            if (!(ovmax <= lim)) // rare: find the first offending pair of the block
+            if (!(ovmax <= 0)) // rare: find the first offending pair of the block
                 for (std::size_t k = k0; k < k1 && bad < 0; ++k) {
                     const Grain& gi = G[PI[k]];
                     const Grain& gj = G[PJ[k]];
@@ -701,9 +721,12 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     t += IT[q];
                 }
                 Grain& g = G[i];
-                FX[i] = fx;
-                FY[i] = fy;
-                TQ[i] = g.a * t; // torque of f_t t at lever arm a_i (same sign on both grains)
+                const double tq = g.a * t; // torque of f_t t at lever arm a_i (same sign on both grains)
+                if constexpr (std::is_same_v<std::decay_t<Corr>, std::nullptr_t>) {
+                    FX[i] = fx; // a time step leaves them in the incidence slots (force_x() sums them)
+                    FY[i] = fy;
+                    TQ[i] = tq;
+                }
                 if (!std::isfinite(fx + fy + t) && bad < 0) bad = static_cast<double>(i);
                 const double m = MM[i];
                 kxx += m * g.vx * g.vx;
@@ -712,7 +735,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 unb += std::sqrt(fx * fx + fy * fy);
                 if constexpr (!std::is_same_v<std::decay_t<Corr>, std::nullptr_t>) {
                     // The integrator's correction, fused here to stream through the grains once.
-                    corr(g, i, fx * g.inv_m, fy * g.inv_m, TQ[i] * g.inv_I);
+                    corr(g, i, fx * g.inv_m, fy * g.inv_m, tq * g.inv_I);
                     ke += 0.5 * ((g.vx * g.vx + g.vy * g.vy) * m + g.w * g.w * MI[i]);
                 }
             }
@@ -720,6 +743,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad; o[5] = ke;
         }
     }
+    m_net_stale = !std::is_same_v<std::decay_t<Corr>, std::nullptr_t>;
     Observables o;
     double bad_pair = -1, bad_grain = -1, bad_ratio = 0;
     for (std::size_t b = 0; b < nbp; ++b) {

@@ -172,9 +172,9 @@ public:
     const ThreadGovernor& thread_governor() const { return m_gov; }
 
     /// Per-grain net force of the last evaluation (internal order).
-    const std::vector<double>& force_x() const { return m_fx; }
-    const std::vector<double>& force_y() const { return m_fy; }
-    const std::vector<double>& torque() const { return m_tq; }
+    const std::vector<double>& force_x() const { refresh_net_forces(); return m_fx; }
+    const std::vector<double>& force_y() const { refresh_net_forces(); return m_fy; }
+    const std::vector<double>& torque() const { refresh_net_forces(); return m_tq; }
     /// The neighbour list: pairs (pair_i()[k], pair_j()[k]), i < j, sorted by i, with the
     /// tangential spring force along t = (-n_y, n_x) of each.
     const std::vector<std::int32_t>& pair_i() const { return m_pi; }
@@ -212,7 +212,11 @@ private:
 
     std::vector<std::int32_t> m_pi, m_pj;
     std::vector<double> m_pft;                  ///< tangential spring force along t = (-n_y, n_x)
-    std::vector<double> m_fx, m_fy, m_tq;       ///< net force and torque per grain
+    /// Net force and torque per grain: written by the initial evaluation; after a time step
+    /// summed from the incidence slots when asked (a step does not write them: less traffic).
+    mutable std::vector<double> m_fx, m_fy, m_tq;
+    mutable bool m_net_stale = false;
+    void refresh_net_forces() const;
     std::vector<double> m_peta;                 ///< per-pair damping eta (2 zeta sqrt(m_ij k_n) or m_ij gamma_n)
     double m_eta_k_n = -1, m_eta_zeta = -1;     ///< the parameters m_peta was computed with
     double m_eta_gamma_n = -1;
