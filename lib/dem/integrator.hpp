@@ -64,7 +64,8 @@ struct EdgeState {
 };
 
 /// Third-order Gear predictor-corrector (4 values r, v, a, j):
-///   predictor  r += v dt + a dt^2/2 + j dt^3/6,  v += a dt + j dt^2/2,  a += j dt
+///   predictor  r += v dt + a dt^2/2 + j dt^3/6,  v += a dt + j dt^2/2,  a_pred = a + j dt
+///              (a_pred is formed by the corrector, so the predictor writes no derivative)
 ///   corrector  with Delta a = F/m - a_pred:  r += c0 (dt^2/2) Delta a,  v += c1 (dt/2) Delta a,
 ///              a = F/m (c2 = 1),  j += c3 (3/dt) Delta a;   (c0, c1, c2, c3) = (1/6, 5/6, 1, 1/3).
 /// Spins likewise (no angle is kept).
@@ -91,14 +92,14 @@ public:
         g.vx += m_ax[i] * k.dt + m_jx[i] * k.dt2h;
         g.vy += m_ay[i] * k.dt + m_jy[i] * k.dt2h;
         g.w += m_aw[i] * k.dt + m_jw[i] * k.dt2h;
-        m_ax[i] += m_jx[i] * k.dt;
-        m_ay[i] += m_jy[i] * k.dt;
-        m_aw[i] += m_jw[i] * k.dt;
+        // a += j dt is left to correct(): not storing it saves a write of three arrays per step
     }
     /// gx, gy, gw: the new accelerations F/m and torque/I.
     void correct(Motion& g, std::size_t i, double gx, double gy, double gw, const StepConstants& k)
     {
-        const double dx = gx - m_ax[i], dy = gy - m_ay[i], dw = gw - m_aw[i];
+        // Delta a = F/m - a_pred with the predicted a_pred = a + j dt
+        const double dx = gx - (m_ax[i] + m_jx[i] * k.dt), dy = gy - (m_ay[i] + m_jy[i] * k.dt),
+                     dw = gw - (m_aw[i] + m_jw[i] * k.dt);
         g.sx += k.cr * dx * k.ilx;
         g.sy += k.cr * dy * k.ily;
         g.vx += k.cv * dx;
