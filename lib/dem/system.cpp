@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -40,6 +41,42 @@ inline double wrap_half(double d)
     else if (d < -0.5) d += 1.0;
     return d;
 }
+
+#if defined(__AVX512F__)
+// Eight doubles as one AVX-512 register (GCC vector extension: no intrinsics, whose
+// headers trip GCC 12's -Wmaybe-uninitialized).
+typedef double v8d __attribute__((vector_size(64)));
+typedef long long v8i __attribute__((vector_size(64)));
+
+/// Fields 0..5 (sx sy vx vy w a) of the 8 grains G[idx[0..7]], each field as one vector:
+/// the 8 records (one 64-byte line each) are loaded whole and transposed in registers,
+/// 8 loads and 22 shuffles instead of 48 scalar loads and stores. Pure data movement, so
+/// the values are those of the scalar gather, bit for bit.
+inline void gather_fields(const Grain* G, const std::int32_t* idx, v8d f[6])
+{
+    static_assert(sizeof(Grain) == 64 && alignof(Grain) == 64); // fields as declared: Motion, then a
+    v8d r[8];
+    for (int l = 0; l < 8; ++l) std::memcpy(&r[l], &G[idx[l]], sizeof(v8d));
+    // Element e of the result takes element e of the mask from (a, b) concatenated.
+    const v8i lo = {0, 8, 2, 10, 4, 12, 6, 14}, hi = {1, 9, 3, 11, 5, 13, 7, 15};
+    const v8i even = {0, 1, 4, 5, 8, 9, 12, 13}, odd = {2, 3, 6, 7, 10, 11, 14, 15};
+    // pairs of rows interleaved, then 128-bit blocks regrouped twice
+    const v8d t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
+    const v8d t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
+    const v8d t4 = __builtin_shuffle(r[4], r[5], lo), t5 = __builtin_shuffle(r[4], r[5], hi);
+    const v8d t6 = __builtin_shuffle(r[6], r[7], lo), t7 = __builtin_shuffle(r[6], r[7], hi);
+    const v8d u0 = __builtin_shuffle(t0, t2, even), u1 = __builtin_shuffle(t0, t2, odd);
+    const v8d u2 = __builtin_shuffle(t1, t3, even), u3 = __builtin_shuffle(t1, t3, odd);
+    const v8d u4 = __builtin_shuffle(t4, t6, even), u5 = __builtin_shuffle(t4, t6, odd);
+    const v8d u6 = __builtin_shuffle(t5, t7, even), u7 = __builtin_shuffle(t5, t7, odd);
+    f[0] = __builtin_shuffle(u0, u4, even); // sx
+    f[4] = __builtin_shuffle(u0, u4, odd);  // w
+    f[2] = __builtin_shuffle(u1, u5, even); // vx
+    f[1] = __builtin_shuffle(u2, u6, even); // sy
+    f[5] = __builtin_shuffle(u2, u6, odd);  // a
+    f[3] = __builtin_shuffle(u3, u7, even); // vy
+}
+#endif
 
 std::string number(double v)
 {
@@ -394,21 +431,31 @@ void System::index_pairs()
         m_amax = std::max(m_amax, g.a);
         m_amin = std::min(m_amin, g.a);
     }
-    m_first.assign(n + 1, 0);
-    m_second_begin.assign(n + 1, 0);
+    // Incidences: each grain's pairs in a fixed order, those where it is first (by k) then
+    // those where it is second (by k), in one contiguous range [m_inc[i], m_inc[i+1]). The pair
+    // loop writes each pair's force into its two slots (+F on i, -F on j), so the per-grain
+    // pass reads one contiguous range: fx + (-F) is fx - F exactly, the order is unchanged.
+    m_inc.assign(n + 1, 0);
+    std::vector<std::int32_t> nfirst(n, 0);
     for (std::size_t k = 0; k < np; ++k) {
-        m_first[m_pi[k] + 1]++;
-        m_second_begin[m_pj[k] + 1]++;
+        nfirst[m_pi[k]]++;
+        m_inc[m_pi[k] + 1]++;
+        m_inc[m_pj[k] + 1]++;
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        m_first[i + 1] += m_first[i];
-        m_second_begin[i + 1] += m_second_begin[i];
+    for (std::size_t i = 0; i < n; ++i) m_inc[i + 1] += m_inc[i];
+    m_slot_i.resize(np);
+    m_slot_j.resize(np);
+    {
+        std::vector<std::int32_t> fill_first(m_inc.begin(), m_inc.end() - 1), fill_second(n);
+        for (std::size_t i = 0; i < n; ++i) fill_second[i] = m_inc[i] + nfirst[i];
+        for (std::size_t k = 0; k < np; ++k) {
+            m_slot_i[k] = fill_first[m_pi[k]]++;
+            m_slot_j[k] = fill_second[m_pj[k]]++;
+        }
     }
-    m_second.resize(np);
-    std::vector<std::int32_t> fill(m_second_begin.begin(), m_second_begin.end() - 1);
-    for (std::size_t k = 0; k < np; ++k) m_second[fill[m_pj[k]]++] = static_cast<std::int32_t>(k);
-    m_pfx.assign(np, 0);
-    m_pfy.assign(np, 0);
+    m_incx.assign(m_inc[n], 0);
+    m_incy.assign(m_inc[n], 0);
+    m_inct.assign(m_inc[n], 0);
     m_pflag.assign(np, 0);
     m_mass.resize(n);
     m_inertia.resize(n);
@@ -437,6 +484,38 @@ void System::refresh_damping()
     m_eta_zeta = p.zeta;
     m_eta_gamma_n = p.gamma_n;
     m_eta_mode = p.damping;
+}
+
+void System::refresh_net_forces() const
+{
+    if (!m_net_stale) return;
+    // The sums of the per-grain pass, in its order: the same bits.
+    for (std::size_t i = 0; i < size(); ++i) {
+        double fx = 0, fy = 0, t = 0;
+        for (std::int32_t q = m_inc[i]; q < m_inc[i + 1]; ++q) {
+            fx += m_incx[q];
+            fy += m_incy[q];
+            t += m_inct[q];
+        }
+        m_fx[i] = fx;
+        m_fy[i] = fy;
+        m_tq[i] = m_g[i].a * t;
+    }
+    m_net_stale = false;
+}
+
+std::vector<double> System::pair_fx() const
+{
+    std::vector<double> f(m_pi.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incx[m_slot_i[k]];
+    return f;
+}
+
+std::vector<double> System::pair_fy() const
+{
+    std::vector<double> f(m_pi.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incy[m_slot_i[k]];
+    return f;
 }
 
 double System::mean_pair_damping_rate() const
@@ -494,8 +573,9 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     const std::int32_t* PI = m_pi.data();
     const std::int32_t* PJ = m_pj.data();
     double* FT = m_pft.data();
-    double* PFX = m_pfx.data();
-    double* PFY = m_pfy.data();
+    const std::int32_t* SI = m_slot_i.data();
+    const std::int32_t* SJ = m_slot_j.data();
+    double *IX = m_incx.data(), *IY = m_incy.data(), *IT = m_inct.data();
     std::uint8_t* FLAG = m_pflag.data();
     Grain* G = m_g.data();
     const double* ETA = m_peta.data();
@@ -509,8 +589,9 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbp); ++b) {
             const std::size_t k0 = b * pair_block, k1 = std::min(np, k0 + pair_block);
-            // Groups of `lanes` pairs: their grain data is gathered with scalar loads into short
-            // arrays (hardware gathers are slow), then a branch-free body runs as vectors. Each
+            // Groups of `lanes` pairs: their grain data is gathered into short arrays (whole records
+            // transposed in registers with AVX-512, else scalar loads; hardware gathers are slow),
+            // then a branch-free body runs as vectors. Each
             // lane keeps its own partial sums, so the order of every addition is fixed by the
             // source: the same result for any vector width and any thread count.
             alignas(64) double acc_xx[lanes] = {}, acc_yy[lanes] = {}, acc_xy[lanes] = {}, acc_el[lanes] = {},
@@ -519,25 +600,46 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 const int m = static_cast<int>(std::min<std::size_t>(lanes, k1 - g));
                 alignas(64) double gdx[lanes], gdy[lanes], gdvx[lanes], gdvy[lanes], gai[lanes], gaj[lanes],
                     gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
-                for (int l = 0; l < m; ++l) {
-                    const std::size_t k = g + l;
-                    const Grain& gi = G[PI[k]];
-                    const Grain& gj = G[PJ[k]];
-                    gdx[l] = gj.sx - gi.sx;
-                    gdy[l] = gj.sy - gi.sy;
-                    gdvx[l] = gj.vx - gi.vx;
-                    gdvy[l] = gj.vy - gi.vy;
-                    gai[l] = gi.a;
-                    gaj[l] = gj.a;
-                    gwi[l] = gi.w;
-                    gwj[l] = gj.w;
-                    gft[l] = FT[k];
-                    geta[l] = ETA[k];
-                }
-                for (int l = m; l < lanes; ++l) { // padding lanes: apart, no contact
-                    gdx[l] = gdy[l] = 0.25;
-                    gdvx[l] = gdvy[l] = gwi[l] = gwj[l] = gft[l] = geta[l] = 0;
-                    gai[l] = gaj[l] = 1e-6;
+#if defined(__AVX512F__)
+                static_assert(lanes == 8);
+                if (m == lanes) {
+                    v8d fi[6], fj[6];
+                    gather_fields(G, PI + g, fi);
+                    gather_fields(G, PJ + g, fj);
+                    const v8d d[4] = {fj[0] - fi[0], fj[1] - fi[1], fj[2] - fi[2], fj[3] - fi[3]};
+                    std::memcpy(gdx, &d[0], sizeof(v8d));
+                    std::memcpy(gdy, &d[1], sizeof(v8d));
+                    std::memcpy(gdvx, &d[2], sizeof(v8d));
+                    std::memcpy(gdvy, &d[3], sizeof(v8d));
+                    std::memcpy(gwi, &fi[4], sizeof(v8d));
+                    std::memcpy(gwj, &fj[4], sizeof(v8d));
+                    std::memcpy(gai, &fi[5], sizeof(v8d));
+                    std::memcpy(gaj, &fj[5], sizeof(v8d));
+                    std::memcpy(gft, FT + g, sizeof(v8d));
+                    std::memcpy(geta, ETA + g, sizeof(v8d));
+                } else
+#endif
+                {
+                    for (int l = 0; l < m; ++l) {
+                        const std::size_t k = g + l;
+                        const Grain& gi = G[PI[k]];
+                        const Grain& gj = G[PJ[k]];
+                        gdx[l] = gj.sx - gi.sx;
+                        gdy[l] = gj.sy - gi.sy;
+                        gdvx[l] = gj.vx - gi.vx;
+                        gdvy[l] = gj.vy - gi.vy;
+                        gai[l] = gi.a;
+                        gaj[l] = gj.a;
+                        gwi[l] = gi.w;
+                        gwj[l] = gj.w;
+                        gft[l] = FT[k];
+                        geta[l] = ETA[k];
+                    }
+                    for (int l = m; l < lanes; ++l) { // padding lanes: apart, no contact
+                        gdx[l] = gdy[l] = 0.25;
+                        gdvx[l] = gdvy[l] = gwi[l] = gwj[l] = gft[l] = geta[l] = 0;
+                        gai[l] = gaj[l] = 1e-6;
+                    }
                 }
                 alignas(64) double oft[lanes], ofx[lanes], ofy[lanes], ofl[lanes];
                 for (int l = 0; l < lanes; ++l) {
@@ -564,15 +666,22 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     acc_fn[l] += f.f_n;
                     acc_nc[l] += q.c;
                     acc_ns[l] += f.sliding;
-                    const double ov = q.delta / (gai[l] < gaj[l] ? gai[l] : gaj[l]);
+                    // overlap beyond lim of the smaller radius, without a division (the rare
+                    // path below measures the ratio)
+                    const double ov = q.delta - lim * (gai[l] < gaj[l] ? gai[l] : gaj[l]);
                     acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
                 }
                 for (int l = 0; l < m; ++l) {
                     const std::size_t k = g + l;
                     FT[k] = oft[l];
-                    PFX[k] = ofx[l];
-                    PFY[k] = ofy[l];
                     FLAG[k] = static_cast<std::uint8_t>(ofl[l]);
+                    const std::int32_t si = SI[k], sj = SJ[k];
+                    IX[si] = ofx[l];
+                    IY[si] = ofy[l];
+                    IT[si] = oft[l];
+                    IX[sj] = -ofx[l];
+                    IY[sj] = -ofy[l];
+                    IT[sj] = oft[l];
                 }
             }
             double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0, bad_ratio = 0;
@@ -582,7 +691,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 nc += acc_nc[l]; ns += acc_ns[l];
                 ovmax = std::max(ovmax, acc_ov[l]);
             }
-            if (!(ovmax <= lim)) // rare: find the first offending pair of the block
+            if (!(ovmax <= 0)) // rare: find the first offending pair of the block
                 for (std::size_t k = k0; k < k1 && bad < 0; ++k) {
                     const Grain& gi = G[PI[k]];
                     const Grain& gj = G[PJ[k]];
@@ -597,10 +706,8 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             o[0] = sxx; o[1] = syy; o[2] = sxy; o[3] = el; o[4] = sfn;
             o[5] = nc; o[6] = ns; o[7] = bad; o[8] = bad_ratio;
         }
-        // Per grain, in a fixed order: pairs where it is first (contiguous), then where it is second.
-        const std::int32_t* FIRST = m_first.data();
-        const std::int32_t* SB = m_second_begin.data();
-        const std::int32_t* SE = m_second.data();
+        // Per grain, in a fixed order: its incidences (pairs where it is first, then second).
+        const std::int32_t* INC = m_inc.data();
         double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbg); ++b) {
@@ -608,21 +715,18 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1, ke = 0;
             for (std::size_t i = i0; i < i1; ++i) {
                 double fx = 0, fy = 0, t = 0;
-                for (std::int32_t k = FIRST[i]; k < FIRST[i + 1]; ++k) {
-                    fx += PFX[k];
-                    fy += PFY[k];
-                    t += FT[k];
-                }
-                for (std::int32_t q = SB[i]; q < SB[i + 1]; ++q) {
-                    const std::int32_t k = SE[q];
-                    fx -= PFX[k];
-                    fy -= PFY[k];
-                    t += FT[k];
+                for (std::int32_t q = INC[i]; q < INC[i + 1]; ++q) {
+                    fx += IX[q];
+                    fy += IY[q];
+                    t += IT[q];
                 }
                 Grain& g = G[i];
-                FX[i] = fx;
-                FY[i] = fy;
-                TQ[i] = g.a * t; // torque of f_t t at lever arm a_i (same sign on both grains)
+                const double tq = g.a * t; // torque of f_t t at lever arm a_i (same sign on both grains)
+                if constexpr (std::is_same_v<std::decay_t<Corr>, std::nullptr_t>) {
+                    FX[i] = fx; // a time step leaves them in the incidence slots (force_x() sums them)
+                    FY[i] = fy;
+                    TQ[i] = tq;
+                }
                 if (!std::isfinite(fx + fy + t) && bad < 0) bad = static_cast<double>(i);
                 const double m = MM[i];
                 kxx += m * g.vx * g.vx;
@@ -631,7 +735,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 unb += std::sqrt(fx * fx + fy * fy);
                 if constexpr (!std::is_same_v<std::decay_t<Corr>, std::nullptr_t>) {
                     // The integrator's correction, fused here to stream through the grains once.
-                    corr(g, i, fx * g.inv_m, fy * g.inv_m, TQ[i] * g.inv_I);
+                    corr(g, i, fx * g.inv_m, fy * g.inv_m, tq * g.inv_I);
                     ke += 0.5 * ((g.vx * g.vx + g.vy * g.vy) * m + g.w * g.w * MI[i]);
                 }
             }
@@ -639,6 +743,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad; o[5] = ke;
         }
     }
+    m_net_stale = !std::is_same_v<std::decay_t<Corr>, std::nullptr_t>;
     Observables o;
     double bad_pair = -1, bad_grain = -1, bad_ratio = 0;
     for (std::size_t b = 0; b < nbp; ++b) {
