@@ -4,6 +4,8 @@
 //   coefficients(dt)           the constants of one step
 //   predict(g, i, k)           before the force evaluation (Gear predictor; Verlet half kick + drift)
 //   correct(g, i, ax, ay, aw)  with the new accelerations F/m (Gear corrector; Verlet half kick)
+//   the same for a run of m grains i0.. in structure-of-arrays form (MotionArrays), the
+//   form the driver uses: plain loops over arrays, which the compiler vectorises
 //   predict_cell / correct_cell the same for a cell edge driven by a cell mass
 // The driver (System) owns the grains' positions and velocities in its own layout and
 // calls these inline per grain; the per-grain functions are header-inline for that.
@@ -26,6 +28,14 @@ struct Motion {
     double vx, vy; ///< fluctuating velocity (about the affine field)
     double w;      ///< spin
 };
+
+/// Motion of m consecutive grains as arrays (grain i0 + l is element l).
+struct MotionArrays {
+    double *sx, *sy, *vx, *vy, *w;
+};
+
+/// One grain's Motion seen as a run of length 1.
+inline MotionArrays arrays_of(Motion& g) { return {&g.sx, &g.sy, &g.vx, &g.vy, &g.w}; }
 
 /// Constants of one step (the cell's inverse edges at the new time map displacements to s).
 struct StepConstants {
@@ -63,6 +73,32 @@ struct EdgeState {
     double& L3;
 };
 
+/// The Gear corrector on arrays (see GearPC3). A free function of restrict pointers and
+/// plain constants: GCC 12 does not vectorise this loop (its 14 arrays) written as a member.
+inline void gear_correct(double* __restrict sx, double* __restrict sy, double* __restrict vx, double* __restrict vy,
+                         double* __restrict w, double* __restrict ax, double* __restrict ay, double* __restrict aw,
+                         double* __restrict jx, double* __restrict jy, double* __restrict jw,
+                         const double* __restrict gx, const double* __restrict gy, const double* __restrict gw, int m,
+                         double dt, double cr, double cv, double cj, double ilx, double ily)
+{
+    for (int l = 0; l < m; ++l) {
+        // Delta a = F/m - a_pred with the predicted a_pred = a + j dt
+        const double dx = gx[l] - (ax[l] + jx[l] * dt), dy = gy[l] - (ay[l] + jy[l] * dt),
+                     dw = gw[l] - (aw[l] + jw[l] * dt);
+        sx[l] += cr * dx * ilx;
+        sy[l] += cr * dy * ily;
+        vx[l] += cv * dx;
+        vy[l] += cv * dy;
+        w[l] += cv * dw;
+        jx[l] += cj * dx;
+        jy[l] += cj * dy;
+        jw[l] += cj * dw;
+        ax[l] = gx[l];
+        ay[l] = gy[l];
+        aw[l] = gw[l];
+    }
+}
+
 /// Third-order Gear predictor-corrector (4 values r, v, a, j):
 ///   predictor  r += v dt + a dt^2/2 + j dt^3/6,  v += a dt + j dt^2/2,  a_pred = a + j dt
 ///              (a_pred is formed by the corrector, so the predictor writes no derivative)
@@ -85,32 +121,32 @@ public:
     /// Reorder with the grains: new index k takes old order[k].
     void permute(const std::vector<std::int32_t>& order);
 
-    void predict(Motion& g, std::size_t i, const StepConstants& k)
+    void predict(Motion& g, std::size_t i, const StepConstants& k) { predict(arrays_of(g), i, 1, k); }
+    void predict(MotionArrays g, std::size_t i0, int m, const StepConstants& k)
     {
-        g.sx += (g.vx * k.dt + m_ax[i] * k.dt2h + m_jx[i] * k.dt3s) * k.ilx;
-        g.sy += (g.vy * k.dt + m_ay[i] * k.dt2h + m_jy[i] * k.dt3s) * k.ily;
-        g.vx += m_ax[i] * k.dt + m_jx[i] * k.dt2h;
-        g.vy += m_ay[i] * k.dt + m_jy[i] * k.dt2h;
-        g.w += m_aw[i] * k.dt + m_jw[i] * k.dt2h;
+        double *__restrict sx = g.sx, *__restrict sy = g.sy, *__restrict vx = g.vx, *__restrict vy = g.vy,
+                           *__restrict w = g.w;
+        const double *__restrict ax = &m_ax[i0], *__restrict ay = &m_ay[i0], *__restrict aw = &m_aw[i0];
+        const double *__restrict jx = &m_jx[i0], *__restrict jy = &m_jy[i0], *__restrict jw = &m_jw[i0];
+        for (int l = 0; l < m; ++l) {
+            sx[l] += (vx[l] * k.dt + ax[l] * k.dt2h + jx[l] * k.dt3s) * k.ilx;
+            sy[l] += (vy[l] * k.dt + ay[l] * k.dt2h + jy[l] * k.dt3s) * k.ily;
+            vx[l] += ax[l] * k.dt + jx[l] * k.dt2h;
+            vy[l] += ay[l] * k.dt + jy[l] * k.dt2h;
+            w[l] += aw[l] * k.dt + jw[l] * k.dt2h;
+        }
         // a += j dt is left to correct(): not storing it saves a write of three arrays per step
     }
     /// gx, gy, gw: the new accelerations F/m and torque/I.
     void correct(Motion& g, std::size_t i, double gx, double gy, double gw, const StepConstants& k)
     {
-        // Delta a = F/m - a_pred with the predicted a_pred = a + j dt
-        const double dx = gx - (m_ax[i] + m_jx[i] * k.dt), dy = gy - (m_ay[i] + m_jy[i] * k.dt),
-                     dw = gw - (m_aw[i] + m_jw[i] * k.dt);
-        g.sx += k.cr * dx * k.ilx;
-        g.sy += k.cr * dy * k.ily;
-        g.vx += k.cv * dx;
-        g.vy += k.cv * dy;
-        g.w += k.cv * dw;
-        m_jx[i] += k.cj * dx;
-        m_jy[i] += k.cj * dy;
-        m_jw[i] += k.cj * dw;
-        m_ax[i] = gx;
-        m_ay[i] = gy;
-        m_aw[i] = gw;
+        correct(arrays_of(g), i, 1, &gx, &gy, &gw, k);
+    }
+    void correct(MotionArrays g, std::size_t i0, int m, const double* gx, const double* gy, const double* gw,
+                 const StepConstants& k)
+    {
+        gear_correct(g.sx, g.sy, g.vx, g.vy, g.w, &m_ax[i0], &m_ay[i0], &m_aw[i0], &m_jx[i0], &m_jy[i0], &m_jw[i0], gx,
+                     gy, gw, m, k.dt, k.cr, k.cv, k.cj, k.ilx, k.ily);
     }
     static void predict_edge(EdgeState c, const StepConstants& k)
     {
@@ -148,22 +184,38 @@ public:
     Derivatives save() const;
     void permute(const std::vector<std::int32_t>& order);
 
-    void predict(Motion& g, std::size_t i, const StepConstants& k)
+    void predict(Motion& g, std::size_t i, const StepConstants& k) { predict(arrays_of(g), i, 1, k); }
+    void predict(MotionArrays g, std::size_t i0, int m, const StepConstants& k)
     {
-        g.vx += k.hdt * m_ax[i];
-        g.vy += k.hdt * m_ay[i];
-        g.w += k.hdt * m_aw[i];
-        g.sx += k.dt * g.vx * k.ilx;
-        g.sy += k.dt * g.vy * k.ily;
+        double *__restrict sx = g.sx, *__restrict sy = g.sy, *__restrict vx = g.vx, *__restrict vy = g.vy,
+                           *__restrict w = g.w;
+        const double *__restrict ax = &m_ax[i0], *__restrict ay = &m_ay[i0], *__restrict aw = &m_aw[i0];
+        for (int l = 0; l < m; ++l) {
+            vx[l] += k.hdt * ax[l];
+            vy[l] += k.hdt * ay[l];
+            w[l] += k.hdt * aw[l];
+            sx[l] += k.dt * vx[l] * k.ilx;
+            sy[l] += k.dt * vy[l] * k.ily;
+        }
     }
     void correct(Motion& g, std::size_t i, double gx, double gy, double gw, const StepConstants& k)
     {
-        g.vx += k.hdt * gx;
-        g.vy += k.hdt * gy;
-        g.w += k.hdt * gw;
-        m_ax[i] = gx;
-        m_ay[i] = gy;
-        m_aw[i] = gw;
+        correct(arrays_of(g), i, 1, &gx, &gy, &gw, k);
+    }
+    void correct(MotionArrays g, std::size_t i0, int m, const double* gx_, const double* gy_, const double* gw_,
+                 const StepConstants& k)
+    {
+        double *__restrict vx = g.vx, *__restrict vy = g.vy, *__restrict w = g.w;
+        double *__restrict ax = &m_ax[i0], *__restrict ay = &m_ay[i0], *__restrict aw = &m_aw[i0];
+        const double *__restrict gx = gx_, *__restrict gy = gy_, *__restrict gw = gw_;
+        for (int l = 0; l < m; ++l) {
+            vx[l] += k.hdt * gx[l];
+            vy[l] += k.hdt * gy[l];
+            w[l] += k.hdt * gw[l];
+            ax[l] = gx[l];
+            ay[l] = gy[l];
+            aw[l] = gw[l];
+        }
     }
     static void predict_edge(EdgeState c, const StepConstants& k)
     {

@@ -78,6 +78,103 @@ inline void gather_fields(const Grain* G, const std::int32_t* idx, v8d f[6])
 }
 #endif
 
+/// Consecutive grains in structure-of-arrays form: field k (Grain's order: sx sy vx vy w a
+/// inv_m inv_I) of grain c0 + l is f[k][l]. The per-grain passes (predictor, corrector,
+/// kinetic sums) run on it as plain loops the compiler vectorises; the values are moved,
+/// never recomputed, so the results are those of a loop over the records, bit for bit.
+constexpr int chunk = 64;
+struct GrainChunk {
+    alignas(64) double f[8][chunk];
+};
+static_assert(sizeof(Grain) == 8 * sizeof(double), "Grain is eight doubles");
+
+#if defined(__AVX512F__)
+/// r[k] (8 doubles each) becomes its transpose: element e of the new r[k] is element k of
+/// the old r[e]. Three rounds of two-source shuffles; its own inverse.
+inline void transpose8(v8d r[8])
+{
+    const v8i lo = {0, 8, 2, 10, 4, 12, 6, 14}, hi = {1, 9, 3, 11, 5, 13, 7, 15};
+    const v8i lo2 = {0, 1, 8, 9, 4, 5, 12, 13}, hi2 = {2, 3, 10, 11, 6, 7, 14, 15};
+    const v8i lo4 = {0, 1, 2, 3, 8, 9, 10, 11}, hi4 = {4, 5, 6, 7, 12, 13, 14, 15};
+    v8d t[8], u[8];
+    for (int k = 0; k < 8; k += 2) {
+        t[k] = __builtin_shuffle(r[k], r[k + 1], lo);
+        t[k + 1] = __builtin_shuffle(r[k], r[k + 1], hi);
+    }
+    // t[2q] holds fields 0 2 4 6, t[2q+1] fields 1 3 5 7, of rows 2q, 2q+1 interleaved
+    for (int q = 0; q < 8; q += 4)
+        for (int h = 0; h < 2; ++h) {
+            u[q + h] = __builtin_shuffle(t[q + h], t[q + 2 + h], lo2);
+            u[q + 2 + h] = __builtin_shuffle(t[q + h], t[q + 2 + h], hi2);
+        }
+    // u[q + 0..3] hold fields (0,4) (1,5) (2,6) (3,7) of rows q..q+3
+    for (int h = 0; h < 4; ++h) {
+        r[h] = __builtin_shuffle(u[h], u[4 + h], lo4);
+        r[h + 4] = __builtin_shuffle(u[h], u[4 + h], hi4);
+    }
+}
+#endif
+
+/// Loads grains G[0..m) into c.
+inline void load_chunk(const Grain* G, int m, GrainChunk& c)
+{
+    int l = 0;
+#if defined(__AVX512F__)
+    for (; l + 8 <= m; l += 8) {
+        v8d r[8];
+        std::memcpy(r, G + l, sizeof r);
+        transpose8(r);
+        for (int k = 0; k < 8; ++k) std::memcpy(&c.f[k][l], &r[k], sizeof(v8d));
+    }
+#endif
+    for (; l < m; ++l) {
+        double r[8];
+        std::memcpy(r, G + l, sizeof r);
+        for (int k = 0; k < 8; ++k) c.f[k][l] = r[k];
+    }
+}
+
+/// Stores c back into grains G[0..m).
+inline void store_chunk(Grain* G, int m, const GrainChunk& c)
+{
+    int l = 0;
+#if defined(__AVX512F__)
+    for (; l + 8 <= m; l += 8) {
+        v8d r[8];
+        for (int k = 0; k < 8; ++k) std::memcpy(&r[k], &c.f[k][l], sizeof(v8d));
+        transpose8(r);
+        std::memcpy(G + l, r, sizeof r);
+    }
+#endif
+    for (; l < m; ++l) {
+        double r[8];
+        for (int k = 0; k < 8; ++k) r[k] = c.f[k][l];
+        std::memcpy(G + l, r, sizeof r);
+    }
+}
+
+enum Field { f_sx, f_sy, f_vx, f_vy, f_w, f_a, f_inv_m, f_inv_I };
+
+/// Grains per incidence group (see System::index_pairs).
+constexpr int inc_lanes = 8;
+static_assert(chunk % inc_lanes == 0 && grain_block % chunk == 0, "chunks hold whole incidence groups");
+
+/// Sums the incidence slots of group grp (grains inc_lanes grp + l): slot p of lane l is
+/// base[grp] + inc_lanes p + l, unused slots hold +0. Each grain's slots are added in
+/// their order from +0, so a padding +0 changes no bit (a sum from +0 is never -0).
+inline void sum_group(const std::int32_t* base, std::size_t grp, const double* IX, const double* IY,
+                      const double* IT, double* fx, double* fy, double* t)
+{
+    alignas(64) double sx[inc_lanes] = {}, sy[inc_lanes] = {}, st[inc_lanes] = {};
+    for (std::int32_t q = base[grp]; q < base[grp + 1]; q += inc_lanes)
+        for (int l = 0; l < inc_lanes; ++l) {
+            sx[l] += IX[q + l];
+            sy[l] += IY[q + l];
+            st[l] += IT[q + l];
+        }
+    for (int l = 0; l < inc_lanes; ++l) fx[l] = sx[l], fy[l] = sy[l], t[l] = st[l];
+}
+
 std::string number(double v)
 {
     std::ostringstream s;
@@ -432,30 +529,40 @@ void System::index_pairs()
         m_amin = std::min(m_amin, g.a);
     }
     // Incidences: each grain's pairs in a fixed order, those where it is first (by k) then
-    // those where it is second (by k), in one contiguous range [m_inc[i], m_inc[i+1]). The pair
-    // loop writes each pair's force into its two slots (+F on i, -F on j), so the per-grain
-    // pass reads one contiguous range: fx + (-F) is fx - F exactly, the order is unchanged.
-    m_inc.assign(n + 1, 0);
-    std::vector<std::int32_t> nfirst(n, 0);
+    // those where it is second (by k). The pair loop writes each pair's force into its two
+    // slots (+F on i, -F on j): fx + (-F) is fx - F exactly, the order is unchanged. Slots
+    // are laid out by groups of inc_lanes grains, lane-interleaved: grain i = inc_lanes g + l
+    // has its p-th slot at m_inc[g] + inc_lanes p + l, the group as wide as its grain with
+    // the most pairs, the rest +0. The per-grain pass then sums a group as vectors, without
+    // a loop of varying length per grain.
+    const std::size_t ngroups = (n + inc_lanes - 1) / inc_lanes;
+    std::vector<std::int32_t> nfirst(n, 0), count(n, 0);
     for (std::size_t k = 0; k < np; ++k) {
         nfirst[m_pi[k]]++;
-        m_inc[m_pi[k] + 1]++;
-        m_inc[m_pj[k] + 1]++;
+        count[m_pi[k]]++;
+        count[m_pj[k]]++;
     }
-    for (std::size_t i = 0; i < n; ++i) m_inc[i + 1] += m_inc[i];
+    m_inc.assign(ngroups + 1, 0);
+    for (std::size_t g = 0; g < ngroups; ++g) {
+        std::int32_t width = 0;
+        for (std::size_t i = g * inc_lanes; i < std::min(n, (g + 1) * inc_lanes); ++i) width = std::max(width, count[i]);
+        m_inc[g + 1] = m_inc[g] + inc_lanes * width;
+    }
     m_slot_i.resize(np);
     m_slot_j.resize(np);
     {
-        std::vector<std::int32_t> fill_first(m_inc.begin(), m_inc.end() - 1), fill_second(n);
-        for (std::size_t i = 0; i < n; ++i) fill_second[i] = m_inc[i] + nfirst[i];
+        std::vector<std::int32_t> fill_first(n, 0), fill_second(nfirst);
+        auto slot = [&](std::size_t i, std::int32_t p) {
+            return m_inc[i / inc_lanes] + inc_lanes * p + static_cast<std::int32_t>(i % inc_lanes);
+        };
         for (std::size_t k = 0; k < np; ++k) {
-            m_slot_i[k] = fill_first[m_pi[k]]++;
-            m_slot_j[k] = fill_second[m_pj[k]]++;
+            m_slot_i[k] = slot(m_pi[k], fill_first[m_pi[k]]++);
+            m_slot_j[k] = slot(m_pj[k], fill_second[m_pj[k]]++);
         }
     }
-    m_incx.assign(m_inc[n], 0);
-    m_incy.assign(m_inc[n], 0);
-    m_inct.assign(m_inc[n], 0);
+    m_incx.assign(m_inc[ngroups], 0);
+    m_incy.assign(m_inc[ngroups], 0);
+    m_inct.assign(m_inc[ngroups], 0);
     m_pflag.assign(np, 0);
     m_mass.resize(n);
     m_inertia.resize(n);
@@ -490,16 +597,16 @@ void System::refresh_net_forces() const
 {
     if (!m_net_stale) return;
     // The sums of the per-grain pass, in its order: the same bits.
-    for (std::size_t i = 0; i < size(); ++i) {
-        double fx = 0, fy = 0, t = 0;
-        for (std::int32_t q = m_inc[i]; q < m_inc[i + 1]; ++q) {
-            fx += m_incx[q];
-            fy += m_incy[q];
-            t += m_inct[q];
+    const std::size_t n = size();
+    for (std::size_t g = 0; g * inc_lanes < n; ++g) {
+        double fx[inc_lanes], fy[inc_lanes], t[inc_lanes];
+        sum_group(m_inc.data(), g, m_incx.data(), m_incy.data(), m_inct.data(), fx, fy, t);
+        for (std::size_t l = 0; l < inc_lanes && g * inc_lanes + l < n; ++l) {
+            const std::size_t i = g * inc_lanes + l;
+            m_fx[i] = fx[l];
+            m_fy[i] = fy[l];
+            m_tq[i] = m_g[i].a * t[l];
         }
-        m_fx[i] = fx;
-        m_fy[i] = fy;
-        m_tq[i] = m_g[i].a * t;
     }
     m_net_stale = false;
 }
@@ -707,36 +814,59 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             o[5] = nc; o[6] = ns; o[7] = bad; o[8] = bad_ratio;
         }
         // Per grain, in a fixed order: its incidences (pairs where it is first, then second).
+        // A chunk of grains at a time: the incidence sums (of varying length, scalar), then
+        // the corrector and the kinetic terms on the chunk's arrays (vectorised), then the
+        // block's sums, serially in grain order.
         const std::int32_t* INC = m_inc.data();
         double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
+        constexpr bool stepping = !std::is_same_v<std::decay_t<Corr>, std::nullptr_t>;
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbg); ++b) {
             const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
             double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1, ke = 0;
-            for (std::size_t i = i0; i < i1; ++i) {
-                double fx = 0, fy = 0, t = 0;
-                for (std::int32_t q = INC[i]; q < INC[i + 1]; ++q) {
-                    fx += IX[q];
-                    fy += IY[q];
-                    t += IT[q];
+            for (std::size_t c0 = i0; c0 < i1; c0 += chunk) {
+                const int m = static_cast<int>(std::min<std::size_t>(chunk, i1 - c0));
+                alignas(64) double fx[chunk], fy[chunk], t[chunk];
+                for (int q = 0; q < m; q += inc_lanes)
+                    sum_group(INC, (c0 + q) / inc_lanes, IX, IY, IT, fx + q, fy + q, t + q);
+                GrainChunk c;
+                load_chunk(G + c0, m, c);
+                alignas(64) double tk_xx[chunk], tk_yy[chunk], tk_xy[chunk], t_unb[chunk], t_ke[chunk], tq[chunk];
+                alignas(64) double gx[chunk], gy[chunk], gw[chunk];
+                const double *mass = MM + c0, *inertia = MI + c0;
+                for (int l = 0; l < m; ++l) {
+                    const double vx = c.f[f_vx][l], vy = c.f[f_vy][l];
+                    tk_xx[l] = mass[l] * vx * vx;
+                    tk_yy[l] = mass[l] * vy * vy;
+                    tk_xy[l] = mass[l] * vx * vy;
+                    t_unb[l] = std::sqrt(fx[l] * fx[l] + fy[l] * fy[l]);
+                    tq[l] = c.f[f_a][l] * t[l]; // torque of f_t t at lever arm a_i (same sign on both grains)
+                    gx[l] = fx[l] * c.f[f_inv_m][l];
+                    gy[l] = fy[l] * c.f[f_inv_m][l];
+                    gw[l] = tq[l] * c.f[f_inv_I][l];
                 }
-                Grain& g = G[i];
-                const double tq = g.a * t; // torque of f_t t at lever arm a_i (same sign on both grains)
-                if constexpr (std::is_same_v<std::decay_t<Corr>, std::nullptr_t>) {
-                    FX[i] = fx; // a time step leaves them in the incidence slots (force_x() sums them)
-                    FY[i] = fy;
-                    TQ[i] = tq;
-                }
-                if (!std::isfinite(fx + fy + t) && bad < 0) bad = static_cast<double>(i);
-                const double m = MM[i];
-                kxx += m * g.vx * g.vx;
-                kyy += m * g.vy * g.vy;
-                kxy += m * g.vx * g.vy;
-                unb += std::sqrt(fx * fx + fy * fy);
-                if constexpr (!std::is_same_v<std::decay_t<Corr>, std::nullptr_t>) {
+                if constexpr (stepping) {
                     // The integrator's correction, fused here to stream through the grains once.
-                    corr(g, i, fx * g.inv_m, fy * g.inv_m, tq * g.inv_I);
-                    ke += 0.5 * ((g.vx * g.vx + g.vy * g.vy) * m + g.w * g.w * MI[i]);
+                    corr(MotionArrays{c.f[f_sx], c.f[f_sy], c.f[f_vx], c.f[f_vy], c.f[f_w]}, c0, m, gx, gy, gw);
+                    for (int l = 0; l < m; ++l) {
+                        const double vx = c.f[f_vx][l], vy = c.f[f_vy][l], w = c.f[f_w][l];
+                        t_ke[l] = 0.5 * ((vx * vx + vy * vy) * mass[l] + w * w * inertia[l]);
+                    }
+                    store_chunk(G + c0, m, c);
+                } else {
+                    for (int l = 0; l < m; ++l) {
+                        FX[c0 + l] = fx[l]; // a time step leaves them in the incidence slots (force_x() sums them)
+                        FY[c0 + l] = fy[l];
+                        TQ[c0 + l] = tq[l];
+                    }
+                }
+                for (int l = 0; l < m; ++l) {
+                    if (!std::isfinite(fx[l] + fy[l] + t[l]) && bad < 0) bad = static_cast<double>(c0 + l);
+                    kxx += tk_xx[l];
+                    kyy += tk_yy[l];
+                    kxy += tk_xy[l];
+                    unb += t_unb[l];
+                    if constexpr (stepping) ke += t_ke[l];
                 }
             }
             double* o = bg + b * nvals;
@@ -881,16 +1011,26 @@ template <class Integ> void System::step_with(Integ& integ)
     const long nl = static_cast<long>(n);
     Grain* G = m_g.data();
     const double *BX = m_bsx.data(), *BY = m_bsy.data();
+    const long nchunks = (nl + chunk - 1) / chunk;
 #pragma omp parallel for schedule(static) reduction(max : max_disp2) num_threads(m_nt) if (n >= parallel_threshold)
-    for (long i = 0; i < nl; ++i) {
-        integ.predict(G[i], i, k);
-        const double ux = (G[i].sx - BX[i]) * Lx, uy = (G[i].sy - BY[i]) * Ly;
-        max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
+    for (long b = 0; b < nchunks; ++b) {
+        // A chunk in structure-of-arrays form (see GrainChunk): the predictor vectorises.
+        const std::size_t c0 = static_cast<std::size_t>(b) * chunk;
+        const int m = static_cast<int>(std::min<std::size_t>(chunk, n - c0));
+        GrainChunk c;
+        load_chunk(G + c0, m, c);
+        alignas(64) double d2[chunk];
+        integ.predict(MotionArrays{c.f[f_sx], c.f[f_sy], c.f[f_vx], c.f[f_vy], c.f[f_w]}, c0, m, k);
+        for (int l = 0; l < m; ++l) {
+            const double ux = (c.f[f_sx][l] - BX[c0 + l]) * Lx, uy = (c.f[f_sy][l] - BY[c0 + l]) * Ly;
+            d2[l] = ux * ux + uy * uy;
+        }
+        store_chunk(G + c0, m, c);
+        for (int l = 0; l < m; ++l) max_disp2 = std::max(max_disp2, d2[l]);
     }
     check_rebuild(max_disp2);
-    compute_forces(true, [&integ, &k](Grain& g, std::size_t i, double gx, double gy, double gw) {
-        integ.correct(g, i, gx, gy, gw, k);
-    });
+    compute_forces(true, [&integ, &k](MotionArrays g, std::size_t i0, int m, const double* gx, const double* gy,
+                                      const double* gw) { integ.correct(g, i0, m, gx, gy, gw, k); });
     const double ke = obs.ke;
 
     auto correct_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {

@@ -223,7 +223,7 @@ private:
     Damping m_eta_mode = Damping::per_pair;
     std::vector<double> m_mass, m_inertia;      ///< 1/inv_m, 1/inv_I (no divisions in the loops)
     std::vector<std::uint8_t> m_pflag;          ///< 1 contact, 2 sliding
-    std::vector<std::int32_t> m_inc;            ///< grain i's incidence slots: [m_inc[i], m_inc[i+1])
+    std::vector<std::int32_t> m_inc;            ///< incidence group g (grains 8g..8g+7): slots [m_inc[g], m_inc[g+1]), lane-interleaved
     std::vector<std::int32_t> m_slot_i, m_slot_j; ///< per pair: its slot on i (first) and on j (second)
     std::vector<double> m_incx, m_incy, m_inct; ///< per slot: force on the grain, tangential force
     double m_amax = 0, m_amin = 0;
