@@ -115,43 +115,67 @@ inline void transpose8(v8d r[8])
 }
 #endif
 
+/// Four doubles (GCC vector extension: SSE2 pairs in the portable build, AVX otherwise).
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4i __attribute__((vector_size(32)));
+
+/// The 4 x 4 version of transpose8: element e of the new r[k] is element k of the old r[e].
+inline void transpose4(v4d r[4])
+{
+    const v4i lo = {0, 4, 2, 6}, hi = {1, 5, 3, 7}, lo2 = {0, 1, 4, 5}, hi2 = {2, 3, 6, 7};
+    const v4d t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
+    const v4d t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
+    r[0] = __builtin_shuffle(t0, t2, lo2);
+    r[1] = __builtin_shuffle(t1, t3, lo2);
+    r[2] = __builtin_shuffle(t0, t2, hi2);
+    r[3] = __builtin_shuffle(t1, t3, hi2);
+}
+
+/// Moves 8-double records rec[0..m) into fields c.f[k][0..m) (to_fields) or back.
+template <bool to_fields> inline void move_chunk(double* rec, int m, GrainChunk& c)
+{
+    int l = 0;
+#if defined(__AVX512F__)
+    for (; l + 8 <= m; l += 8) {
+        v8d r[8];
+        if constexpr (to_fields) std::memcpy(r, rec + 8 * l, sizeof r);
+        else for (int k = 0; k < 8; ++k) std::memcpy(&r[k], &c.f[k][l], sizeof(v8d));
+        transpose8(r);
+        if constexpr (to_fields) for (int k = 0; k < 8; ++k) std::memcpy(&c.f[k][l], &r[k], sizeof(v8d));
+        else std::memcpy(rec + 8 * l, r, sizeof r);
+    }
+#endif
+#if defined(__AVX__) // (without AVX, GCC lowers 4-double vectors badly: 2.3 times slower than scalar copies)
+    // Unaligned, aliasing views of 4 doubles (the records and the fields are plain doubles).
+    typedef double v4d_view __attribute__((vector_size(32), may_alias, aligned(8)));
+    for (; l + 4 <= m; l += 4)
+        for (int h = 0; h < 8; h += 4) { // fields h..h+3 of records l..l+3
+            v4d r[4];
+            for (int e = 0; e < 4; ++e)
+                r[e] = to_fields ? *reinterpret_cast<const v4d_view*>(rec + 8 * (l + e) + h)
+                                 : *reinterpret_cast<const v4d_view*>(&c.f[h + e][l]);
+            transpose4(r);
+            for (int e = 0; e < 4; ++e) {
+                if constexpr (to_fields) *reinterpret_cast<v4d_view*>(&c.f[h + e][l]) = r[e];
+                else *reinterpret_cast<v4d_view*>(rec + 8 * (l + e) + h) = r[e];
+            }
+        }
+#endif
+    for (; l < m; ++l)
+        for (int k = 0; k < 8; ++k) {
+            if constexpr (to_fields) c.f[k][l] = rec[8 * l + k];
+            else rec[8 * l + k] = c.f[k][l];
+        }
+}
+
 /// Loads grains G[0..m) into c.
 inline void load_chunk(const Grain* G, int m, GrainChunk& c)
 {
-    int l = 0;
-#if defined(__AVX512F__)
-    for (; l + 8 <= m; l += 8) {
-        v8d r[8];
-        std::memcpy(r, G + l, sizeof r);
-        transpose8(r);
-        for (int k = 0; k < 8; ++k) std::memcpy(&c.f[k][l], &r[k], sizeof(v8d));
-    }
-#endif
-    for (; l < m; ++l) {
-        double r[8];
-        std::memcpy(r, G + l, sizeof r);
-        for (int k = 0; k < 8; ++k) c.f[k][l] = r[k];
-    }
+    move_chunk<true>(const_cast<double*>(reinterpret_cast<const double*>(G)), m, c);
 }
 
 /// Stores c back into grains G[0..m).
-inline void store_chunk(Grain* G, int m, const GrainChunk& c)
-{
-    int l = 0;
-#if defined(__AVX512F__)
-    for (; l + 8 <= m; l += 8) {
-        v8d r[8];
-        for (int k = 0; k < 8; ++k) std::memcpy(&r[k], &c.f[k][l], sizeof(v8d));
-        transpose8(r);
-        std::memcpy(G + l, r, sizeof r);
-    }
-#endif
-    for (; l < m; ++l) {
-        double r[8];
-        for (int k = 0; k < 8; ++k) r[k] = c.f[k][l];
-        std::memcpy(G + l, r, sizeof r);
-    }
-}
+inline void store_chunk(Grain* G, int m, GrainChunk& c) { move_chunk<false>(reinterpret_cast<double*>(G), m, c); }
 
 enum Field { f_sx, f_sy, f_vx, f_vy, f_w, f_a, f_inv_m, f_inv_I };
 
