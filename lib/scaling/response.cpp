@@ -122,17 +122,31 @@ Maximum smoothed_maximum(const std::vector<double>& eps1, const std::vector<doub
     const long n = static_cast<long>(y.size());
     if (n == 0) throw Failure("no value to take a maximum of");
     h = std::max(h, 0);
-    Maximum best;
-    best.value = -INFINITY;
+    std::vector<double> sm(static_cast<std::size_t>(n));
     for (long k = 0; k < n; ++k) {
         const long a = std::max(0L, k - h), b = std::min(n - 1, k + h);
         double s = 0;
         for (long j = a; j <= b; ++j) s += y[j];
-        s /= static_cast<double>(b - a + 1);
-        if (s > best.value) {
-            best.value = s;
+        sm[k] = s / static_cast<double>(b - a + 1);
+    }
+    Maximum best;
+    best.value = -INFINITY;
+    for (long k = 0; k < n; ++k)
+        if (sm[k] > best.value) {
+            best.value = sm[k];
             best.index = static_cast<std::size_t>(k);
-            best.eps1 = eps1[k];
+        }
+    best.eps1 = eps1[best.index];
+    // Between the grid points: the vertex of the parabola through the maximum and its two
+    // neighbours (offset t in [-1/2, 1/2] of a bin), so that the position is not quantised
+    // to the bin and its bootstrap spread is not zero when every resample picks one bin.
+    const long k = static_cast<long>(best.index);
+    if (k > 0 && k < n - 1) {
+        const double l = sm[k - 1], c = sm[k], r = sm[k + 1], curv = l - 2 * c + r;
+        if (curv < 0) {
+            const double t = std::clamp(0.5 * (l - r) / curv, -0.5, 0.5);
+            best.eps1 += t * (t > 0 ? eps1[k + 1] - eps1[k] : eps1[k] - eps1[k - 1]);
+            best.value = c - 0.25 * (l - r) * t;
         }
     }
     return best;

@@ -44,7 +44,9 @@ MeanResponse mean_response(const ResponseEnsemble& e, const std::vector<std::siz
 MeanResponse mean_response(const ResponseEnsemble& e);
 
 /// The maximum of y after a running mean of half width h bins (the window shrinks at
-/// the ends): its index, eps1 and smoothed value. Ties go to the first.
+/// the ends): the index of the largest smoothed value (ties go to the first), and eps1
+/// and the value at the vertex of the parabola through it and its two neighbours (at
+/// most half a bin away; at the ends of the grid, the grid point itself).
 struct Maximum {
     std::size_t index = 0;
     double eps1 = 0, value = 0;

@@ -69,8 +69,10 @@ TEST_CASE("the mean of parabolas with shifted vertices peaks at the mean vertex"
     const double mean = (0.0030 + 0.0032 + 0.0027) / 3;
     double ss = 0;
     for (double ci : c) ss += (ci - mean) * (ci - mean);
-    CHECK(p.eps_cv.value == Approx(mean).margin(1e-5)); // one bin
-    CHECK(p.eps_peak.value == Approx(mean + 0.004).margin(1e-5));
+    // the mean vertex lies between grid points: the parabola through the top three
+    // points of a parabola is the parabola itself
+    CHECK(p.eps_cv.value == Approx(mean).margin(1e-9));
+    CHECK(p.eps_peak.value == Approx(mean + 0.004).margin(1e-9));
     CHECK(p.errors == "scatter");
     CHECK(p.eps_cv.err == Approx(std::sqrt(ss / 2 / 3)).margin(1e-6));
 }
@@ -79,7 +81,7 @@ TEST_CASE("the bootstrap error of eps_cv is the standard error of the vertices",
 {
     // For vertices c_i the bootstrap estimate is the mean of a resample of the c_i, whose
     // standard deviation is sqrt(sum (c_i - c)^2 / n) / sqrt(n); checked within 10 %
-    // (the scatter of a 2 000-replicate estimate is about 2 %, plus one-bin rounding).
+    // (the scatter of a 2 000-replicate estimate is about 2 %).
     Random random(3);
     std::vector<ResponseCurve> curves;
     std::vector<double> c;
@@ -98,9 +100,32 @@ TEST_CASE("the bootstrap error of eps_cv is the standard error of the vertices",
     const double expected = std::sqrt(ss / 20) / std::sqrt(20.0);
     CHECK(p.errors == "bootstrap");
     CHECK(p.replicates == 2000);
-    CHECK(p.eps_cv.value == Approx(m).margin(2e-6));
+    CHECK(p.eps_cv.value == Approx(m).margin(1e-9));
     CHECK(p.eps_cv.err == Approx(expected).epsilon(0.1));
     CHECK(p.eps_peak.err == Approx(expected).epsilon(0.1));
+}
+
+TEST_CASE("a vertex scatter far below one bin still has its bootstrap error", "[scaling][response]")
+{
+    // Vertices 0.5 % of a bin apart: every resample's maximum is the same grid point, so
+    // a grid-point estimate would report an error of 0; the vertex between the points
+    // gives the standard error of the vertices.
+    Random random(5);
+    std::vector<ResponseCurve> curves;
+    std::vector<double> c;
+    for (int i = 0; i < 20; ++i) {
+        c.push_back(0.003 + 5e-8 * normal(random));
+        curves.push_back(parabolas(c.back(), c.back() + 0.004));
+    }
+    PeakSettings s;
+    s.bootstrap = 2000;
+    const Peaks p = measure_peaks(bin_responses(curves, 0), s);
+    double m = 0, ss = 0;
+    for (double ci : c) m += ci;
+    m /= static_cast<double>(c.size());
+    for (double ci : c) ss += (ci - m) * (ci - m);
+    CHECK(p.eps_cv.value == Approx(m).margin(1e-10));
+    CHECK(p.eps_cv.err == Approx(std::sqrt(ss / 20) / std::sqrt(20.0)).epsilon(0.1));
 }
 
 TEST_CASE("curves are binned on the common eps1 grid, whatever their row offsets", "[scaling][response]")
