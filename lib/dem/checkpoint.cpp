@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <tuple>
 #include <unordered_set>
 #include <type_traits>
 
@@ -177,6 +178,19 @@ std::string state_problem(const System& s, const SystemArrays& g, const BiaxialS
         if (!ids.insert(g.id[i]).second) return field("id", "repeats grain " + std::to_string(g.id[i]));
     const double dmax = 2 * *std::max_element(g.a.begin(), g.a.end());
     if (!(dmax < s.cx.L && dmax < s.cy.L)) return field("a", "(radius) is not small against the cell");
+    // A biaxial test changes an edge by tens of per cent, and its grains fill most of the
+    // cell (a dense packing, about 0.84): a cell of 1e299 would leave them a gas.
+    for (auto [axis, L, L0] : {std::tuple{"cx.L", s.cx.L, s.reference.lx()}, {"cy.L", s.cy.L, s.reference.ly()},
+                               {"cy.L_ref", s.cy.L_ref, s.reference.ly()}})
+        if (!(L <= 2 * L0 && L >= 0.5 * L0))
+            return field(axis, "(cell edge) is not within a factor 2 of the reference box's (got " + io::to_text(L) +
+                                   " against " + io::to_text(L0) + ")");
+    double filled = 0;
+    for (double a : g.a) filled += std::acos(-1.0) * a * a;
+    const double fraction = filled / (s.cx.L * s.cy.L);
+    if (!(fraction >= 0.05 && fraction <= 1))
+        return field("cx.L/cy.L", "leave the grains a fraction " + io::to_text(fraction) +
+                                      " of the cell: not a packing (a dense one fills about 0.84)");
     const std::pair<const char*, const std::vector<double>*> arrays[] = {
         {"a", &g.a},   {"inv_m", &g.inv_m}, {"inv_I", &g.inv_I}, {"sx", &g.sx}, {"sy", &g.sy}, {"vx", &g.vx},
         {"vy", &g.vy}, {"w", &g.w},         {"ax", &g.d.ax},       {"ay", &g.d.ay}, {"aw", &g.d.aw}, {"jx", &g.d.jx},

@@ -42,7 +42,20 @@ inline double wrap_half(double d)
     return d;
 }
 
-#if defined(__AVX512F__)
+// The register shuffles below are GCC's __builtin_shuffle: other compilers (the fuzzers'
+// clang) take the scalar paths, which give the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+#define GRAN_SHUFFLE_AVX512 1
+#else
+#define GRAN_SHUFFLE_AVX512 0
+#endif
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
+#define GRAN_SHUFFLE_AVX 1
+#else
+#define GRAN_SHUFFLE_AVX 0
+#endif
+
+#if GRAN_SHUFFLE_AVX512
 // Eight doubles as one AVX-512 register (GCC vector extension: no intrinsics, whose
 // headers trip GCC 12's -Wmaybe-uninitialized).
 typedef double v8d __attribute__((vector_size(64)));
@@ -88,7 +101,7 @@ struct GrainChunk {
 };
 static_assert(sizeof(Grain) == 8 * sizeof(double), "Grain is eight doubles");
 
-#if defined(__AVX512F__)
+#if GRAN_SHUFFLE_AVX512
 /// r[k] (8 doubles each) becomes its transpose: element e of the new r[k] is element k of
 /// the old r[e]. Three rounds of two-source shuffles; its own inverse.
 inline void transpose8(v8d r[8])
@@ -115,7 +128,8 @@ inline void transpose8(v8d r[8])
 }
 #endif
 
-/// Four doubles (GCC vector extension: SSE2 pairs in the portable build, AVX otherwise).
+#if GRAN_SHUFFLE_AVX
+/// Four doubles (GCC vector extension).
 typedef double v4d __attribute__((vector_size(32)));
 typedef long long v4i __attribute__((vector_size(32)));
 
@@ -130,12 +144,13 @@ inline void transpose4(v4d r[4])
     r[2] = __builtin_shuffle(t0, t2, hi2);
     r[3] = __builtin_shuffle(t1, t3, hi2);
 }
+#endif
 
 /// Moves 8-double records rec[0..m) into fields c.f[k][0..m) (to_fields) or back.
 template <bool to_fields> inline void move_chunk(double* rec, int m, GrainChunk& c)
 {
     int l = 0;
-#if defined(__AVX512F__)
+#if GRAN_SHUFFLE_AVX512
     for (; l + 8 <= m; l += 8) {
         v8d r[8];
         if constexpr (to_fields) std::memcpy(r, rec + 8 * l, sizeof r);
@@ -145,7 +160,7 @@ template <bool to_fields> inline void move_chunk(double* rec, int m, GrainChunk&
         else std::memcpy(rec + 8 * l, r, sizeof r);
     }
 #endif
-#if defined(__AVX__) // (without AVX, GCC lowers 4-double vectors badly: 2.3 times slower than scalar copies)
+#if GRAN_SHUFFLE_AVX // (without AVX, GCC lowers 4-double vectors badly: 2.3 times slower than scalar copies)
     // Unaligned, aliasing views of 4 doubles (the records and the fields are plain doubles).
     typedef double v4d_view __attribute__((vector_size(32), may_alias, aligned(8)));
     for (; l + 4 <= m; l += 4)
@@ -434,7 +449,16 @@ void System::rebuild()
         if (f != 0) { g.sy -= f; m_imy[i] += static_cast<std::int32_t>(f); }
         if (g.sy >= 1) { g.sy -= 1; m_imy[i] += 1; }
     }
-    const int nbx = std::max(1, static_cast<int>(Lx / rc)), nby = std::max(1, static_cast<int>(Ly / rc));
+    // Bins at least rc wide; at most about 4 per grain (a dense packing has 1 per 2.6
+    // grains, so this binds only for a nearly empty cell, such as a corrupt checkpoint's,
+    // whose bin count would otherwise overflow): wider bins find the same pairs.
+    double fx = Lx / rc, fy = Ly / rc;
+    const double max_bins = 4.0 * static_cast<double>(n) + 16;
+    if (fx * fy > max_bins) {
+        const double shrink = std::sqrt(max_bins / (fx * fy));
+        fx = std::min(fx * shrink, max_bins), fy = std::min(fy * shrink, max_bins);
+    }
+    const int nbx = std::max(1, static_cast<int>(fx)), nby = std::max(1, static_cast<int>(fy));
     const bool cells = nbx >= 3 && nby >= 3;
     const std::size_t nbins = cells ? static_cast<std::size_t>(nbx) * nby : 1;
     std::vector<std::int32_t> bin(n), bin_start(nbins + 1, 0), order(n);
@@ -731,7 +755,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 const int m = static_cast<int>(std::min<std::size_t>(lanes, k1 - g));
                 alignas(64) double gdx[lanes], gdy[lanes], gdvx[lanes], gdvy[lanes], gai[lanes], gaj[lanes],
                     gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
-#if defined(__AVX512F__)
+#if GRAN_SHUFFLE_AVX512
                 static_assert(lanes == 8);
                 if (m == lanes) {
                     v8d fi[6], fj[6];
