@@ -32,11 +32,18 @@ CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) :
     for (const auto& c : set.curves) {
         LogCurve lc;
         lc.eps1 = c.eps1;
+        const bool normalised = c.norm_err > 0;
+        lc.norm_var = c.norm_err * c.norm_err;
         for (const auto& p : c.points) {
             lc.lnL.push_back(std::log(p.L));
             lc.lny.push_back(std::log(p.y));
             lc.s.push_back(p.yerr / p.y);
+            // ln(y_j / y_mesh): y_j's noise plus the mesh value's; the mesh point is 0 exactly.
+            const bool reference = normalised && p.mesh;
+            lc.own_var.push_back(reference ? 0.0 : lc.s.back() * lc.s.back());
+            lc.tied.push_back(normalised && !p.mesh);
         }
+        m_normalised = m_normalised || normalised;
         if (!lc.lnL.empty()) m_curves.push_back(std::move(lc));
     }
 }
@@ -80,6 +87,19 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
         // no curve can be slid out of the window.
         if (hi[i] < lo[i] + 2) every_curve_compared = false;
     }
+    // The bracketing points of one comparison (only kept for normalised curves).
+    struct Used {
+        std::size_t k, t;
+        double u, w;
+    };
+    std::vector<Used> used;
+    std::vector<double> b;
+    Eigen::MatrixXd A;
+    Eigen::VectorXd g;
+    if (m_normalised) {
+        A = Eigen::MatrixXd::Zero(nc, nc);
+        g = Eigen::VectorXd::Zero(nc);
+    }
     double sum = 0;
     for (std::size_t i = 0; i < nc; ++i) {
         std::size_t compared = 0;
@@ -89,6 +109,7 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
             // in u = X - x0 so that its value at x0 is the intercept.
             double W = 0, Wu = 0, Wuu = 0, Wu3 = 0, Wu4 = 0, Wy = 0, Wuy = 0, Wuuy = 0;
             int contributing = 0;
+            used.clear();
             for (std::size_t k = 0; k < nc; ++k) {
                 if (k == i || hi[k] < lo[k] + 2) continue;
                 const auto first = X[k].begin() + lo[k], last = X[k].begin() + hi[k];
@@ -110,10 +131,13 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                     Wy += w * yk;
                     Wuy += w * u * yk;
                     Wuuy += w * u * u * yk;
+                    if (m_normalised) used.push_back({k, t, u, w});
                 }
             }
             if (contributing == 0) continue;
             double y_fit = 0, v_fit = 0;
+            // y_fit = sum_t (a0 + a1 u_t + a2 u_t^2) w_t Y_t: the coefficients of the fit's value.
+            double a0 = 0, a1 = 0, a2 = 0;
             bool fitted = false;
             if (m_options.quadratic && contributing >= 2) {
                 // Weighted parabola a + b u + c u^2; its value at u = 0 is a, with variance (M^-1)_00.
@@ -122,6 +146,7 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                 if (det > 1e-12 * W * Wuu * Wu4) {
                     y_fit = (c00 * Wy + c01 * Wuy + c02 * Wuuy) / det;
                     v_fit = c00 / det;
+                    a0 = c00 / det, a1 = c01 / det, a2 = c02 / det;
                     fitted = true;
                 }
             }
@@ -130,14 +155,55 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                 if (!(D > 0)) continue;
                 y_fit = (Wuu * Wy - Wu * Wuy) / D;
                 v_fit = Wuu / D;
+                a0 = Wuu / D, a1 = -Wu / D;
             }
-            const double s = m_curves[i].s[j];
+            const auto& ci = m_curves[i];
+            double v_point = ci.s[j] * ci.s[j];
             const double r = Y[i][j] - y_fit;
-            sum += r * r / (s * s + v_fit);
+            if (m_normalised) {
+                // Each point's own noise (the mesh point is exact): Var(y_fit) = sum_t c_t^2 own_t.
+                // The mesh value's noise, shared by a curve, is the offset delta_k fitted below;
+                // r depends on it through b: +1 for the point's own curve, -sum_{t in k, tied} c_t
+                // for each bracketing curve k (a curve's two points are consecutive in `used`).
+                v_fit = 0;
+                b.assign(nc, 0.0);
+                if (ci.tied[j]) b[i] = 1;
+                for (std::size_t a = 0; a < used.size(); a += 2) {
+                    const auto& ck = m_curves[used[a].k];
+                    for (std::size_t e = a; e < a + 2; ++e) {
+                        const double c = (a0 + a1 * used[e].u + a2 * used[e].u * used[e].u) * used[e].w;
+                        v_fit += c * c * ck.own_var[used[e].t];
+                        if (ck.tied[used[e].t]) b[used[a].k] -= c;
+                    }
+                }
+                v_point = ci.own_var[j];
+                const double var = v_point + v_fit;
+                if (!(var > 0)) continue; // a mesh point against another curve's mesh point: no information
+                for (std::size_t a = 0; a < nc; ++a) {
+                    if (b[a] == 0) continue;
+                    g(a) += b[a] * r / var;
+                    for (std::size_t c = 0; c < nc; ++c) A(a, c) += b[a] * b[c] / var;
+                }
+                sum += r * r / var;
+                ++compared;
+                continue;
+            }
+            sum += r * r / (v_point + v_fit);
             ++compared;
         }
         if (hi[i] > lo[i] && compared == 0) every_curve_compared = false;
         q.npoints += compared;
+    }
+    if (m_normalised) {
+        // Profile out the offsets: sum (r + b.delta)^2 / var + c sum delta_k^2 / norm_var_k is
+        // quadratic in delta, its minimum is sum r^2 / var - g^T A^-1 g. The prior term has
+        // HH's factor c, since N S counts each comparison twice; a curve not normalised keeps
+        // delta = 0 (its row of A is empty, g_k = 0).
+        for (std::size_t k = 0; k < nc; ++k)
+            A(k, k) += m_curves[k].norm_var > 0 ? curvature_calibration / m_curves[k].norm_var : 1.0;
+        const Eigen::LLT<Eigen::MatrixXd> llt(A);
+        if (llt.info() == Eigen::Success) sum -= g.dot(llt.solve(g));
+        sum = std::max(sum, 0.0);
     }
     q.ok = q.curves >= 2 && q.npoints > 0 && every_curve_compared &&
            static_cast<double>(q.npoints) >= m_options.min_overlap * static_cast<double>(q.admitted);

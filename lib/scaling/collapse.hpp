@@ -46,7 +46,14 @@ public:
     /// curve that bracket X_ij are fitted by a weighted straight line (weights 1/dY^2),
     /// giving Y_fit and its variance V at X_ij; then
     ///     S = (1/N) sum (Y_ij - Y_fit)^2 / (dY_ij^2 + V)
-    /// over the N points that have at least one bracketing curve. The safeguard (ok)
+    /// over the N points that have at least one bracketing curve. Curves divided by their
+    /// mesh value (Curve::norm_err = s_k > 0) carry that value's noise in every other
+    /// point, the same for the whole curve: treated as independent per point it let the
+    /// fit absorb it by sliding one curve (with ec fitted, ec towards the data). So the
+    /// mesh point counts as exact, dY and V hold each point's own noise only, and each
+    /// normalised curve k gets an offset delta_k added to its other points, with the
+    /// penalty c delta_k^2 / s_k^2 (c = 2, HH's double count); S is minimised over the
+    /// offsets (a linear solve) before dividing by N. The safeguard (ok)
     /// requires at least two curves, N >= min_overlap * admitted, and every curve that
     /// passes min_delta to keep two points in the x window and to have a compared point,
     /// so that curves cannot win by sliding apart or out of the window.
@@ -63,8 +70,15 @@ private:
     struct LogCurve {
         double eps1;
         std::vector<double> lnL, lny, s;
+        /// Variance of each point's own noise, s^2, except 0 for the point a curve was
+        /// normalised by (it is exactly 1 then); and the normalisation's variance, which
+        /// every other point of the curve shares.
+        std::vector<double> own_var;
+        std::vector<char> tied;
+        double norm_var = 0;
     };
     std::vector<LogCurve> m_curves;
+    bool m_normalised = false;  ///< some curve carries a normalisation error
     CollapseOptions m_options;
 };
 

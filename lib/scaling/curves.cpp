@@ -105,6 +105,7 @@ void normalize_by_mesh(CurveSet& set)
             throw InputError(set.source, mesh->line,
                              "cannot normalise by a mesh value that is not positive (" + set.column + " = " +
                                  format_number(y0) + ")");
+        c.norm_err = mesh->yerr / y0;
         for (auto& p : c.points) {
             p.y /= y0;
             p.yerr /= y0;

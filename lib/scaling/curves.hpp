@@ -21,6 +21,10 @@ struct Point {
 struct Curve {
     double eps1 = 0;
     std::vector<Point> points;
+    /// Relative error of the value the curve was divided by (normalize_by_mesh; 0 when
+    /// not normalised): every other point of the curve shares this error, the mesh point
+    /// itself is then exactly 1.
+    double norm_err = 0;
 };
 
 /// Curves sorted by eps1; the order of the input rows does not matter.
@@ -44,8 +48,8 @@ std::string default_value_column(const io::Table& t);
 /// two rows with the same eps1 and L, or (with a W column) a curve without its W = 0 row.
 CurveSet read_curves(const io::Table& t, const std::string& column);
 
-/// Divide each curve and its errors by the curve's own mesh-scale value.
-/// Throws InputError when a mesh value is not positive.
+/// Divide each curve and its errors by the curve's own mesh-scale value, and record
+/// that value's relative error in Curve::norm_err. Throws InputError when a mesh value is not positive.
 void normalize_by_mesh(CurveSet& set);
 
 /// Selection of curves by strain: drop those listed (relative tolerance 1e-9) and
