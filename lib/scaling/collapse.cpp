@@ -20,11 +20,6 @@ constexpr double rejected = 1e30;
 /// sum compares every pair of overlapping points twice (each against the other's curve),
 /// so N S counts the information in the data about twice.
 constexpr double curvature_calibration = 2;
-/// With ec fitted the curvature errors cover the truth too rarely (make bench-coverage:
-/// 50-60 % within one error for rho, nu, ec over 120 planted ensembles, the (nu, ec)
-/// valley being curved and noise pulling ec towards the data): they are widened by
-/// this factor, measured on that benchmark (bench/results/coverage.txt).
-constexpr double fitted_ec_widening = 1.5;
 } // namespace
 
 CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) : m_options(options)
@@ -391,23 +386,27 @@ double profile_objective(const std::vector<double>& free, std::vector<double>& /
 }
 
 /// Half width of the interval where the profile of chi2 = N (S - S_min) over parameter d
-/// (the other parameters minimised at each value, from x0) stays below `rise`.
-/// Bounded by the search box.
+/// (the other parameters minimised at each value) stays below `rise`, bounded by the
+/// search box. h: the curvature steps (where chi2 rises by about 4 max(1, S_min)).
+/// Each side is walked outwards from x0, every minimisation starting from the previous
+/// value's optimum with steps h: along a curved valley (nu against ec) the others move
+/// far, and restarting from x0 with small steps stuck on S's jumps and overstated chi2.
 double profile_error(const CollapseProblem& problem, const FitSettings& s, const std::vector<double>& x0, int d,
-                     double h, double N, double S0, double rise)
+                     const double* h, double N, double S0, double rise)
 {
     const int dim = static_cast<int>(x0.size());
     const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
-    auto profile = [&](double value) {
+    auto profile = [&](double value, std::vector<double>& free) {
         ProfileObjective o{&problem, &s, d, value};
         nlopt::opt opt(nlopt::LN_SBPLX, dim - 1);
-        std::vector<double> lo, hi, free, step;
-        for (int k = 0; k < dim; ++k) {
+        std::vector<double> lo, hi, step;
+        for (int k = 0, f = 0; k < dim; ++k) {
             if (k == d) continue;
             lo.push_back(lower[k]);
             hi.push_back(upper[k]);
-            free.push_back(x0[k]);
-            step.push_back(std::max(1e-3 * (upper[k] - lower[k]), 1e-12));
+            free[f] = std::clamp(free[f], lower[k], upper[k]);
+            step.push_back(std::max(std::min(h[k] / 2, std::max(upper[k] - free[f], free[f] - lower[k])), 1e-12));
+            ++f;
         }
         opt.set_lower_bounds(lo);
         opt.set_upper_bounds(hi);
@@ -426,19 +425,24 @@ double profile_error(const CollapseProblem& problem, const FitSettings& s, const
     double width[2];
     for (int side = 0; side < 2; ++side) {
         const double dir = side ? 1 : -1, edge = side ? upper[d] : lower[d];
-        double prev = x0[d], prev_f = 0, step = h / 4;
+        double prev = x0[d], prev_f = 0, step = h[d] / 4;
+        std::vector<double> free;
+        for (int k = 0; k < dim; ++k)
+            if (k != d) free.push_back(x0[k]);
         width[side] = std::abs(edge - x0[d]);
         for (int it = 0; it < 40; ++it) {
             double v = prev + dir * step;
             const bool last = dir > 0 ? v >= edge : v <= edge;
             if (last) v = edge;
-            const double f = profile(v);
+            std::vector<double> tried = free;
+            const double f = profile(v, tried);
+            if (std::isfinite(f)) free = tried; // continue along the valley
             if (f >= rise) {
                 width[side] = std::abs(prev + (v - prev) * (std::isfinite(f) ? (rise - prev_f) / (f - prev_f) : 0) - x0[d]);
                 break;
             }
             if (last) break;
-            prev = v, prev_f = f;
+            prev = v, prev_f = std::max(f, 0.0);
             step *= 1.5;
         }
     }
@@ -534,13 +538,18 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
     } else {
         solved = false;
     }
-    fit.hessian = solved && !s.profile_errors;
+    // With ec fitted the (nu, ec) valley is curved (L* = xi0 Delta^-nu trades nu against ec),
+    // so the local quadratic understates how far it reaches: the profile instead. Measured on
+    // make bench-coverage's planted families (seeds 1001-1040, disjoint from the committed
+    // table's): within 1 / 2 errors, curvature 64 / 90 % for nu and 68 / 89 % for ec, the
+    // profile 70 / 91 % and 75 / 94 %; no widening factor.
+    fit.hessian = solved && !s.profile_errors && !s.fit_ec;
     std::vector<double> err(dim);
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian)
             err[d] = std::sqrt(curvature_calibration * 2 * scale * inv(d, d));
         else // no usable curvature (a curved or flat valley): the profile of chi2
-            err[d] = profile_error(problem, s, x0, d, h[d], N, S0, scale * curvature_calibration);
+            err[d] = profile_error(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
     }
     // An exponent the data do not bound: at an edge of the search box (the other
     // parameters at the optimum) chi2 has not risen beyond what the noise of S alone
@@ -564,8 +573,6 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
         if (!fit.unconstrained.empty()) fit.unconstrained += ' ';
         fit.unconstrained += names[d];
     }
-    if (s.fit_ec)
-        for (auto& e : err) e *= fitted_ec_widening;
     fit.err = {err[0], err[1], s.fit_ec ? err[2] : 0.0};
     widen_unconstrained(fit, s);
 }

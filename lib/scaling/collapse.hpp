@@ -132,8 +132,9 @@ CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings
 /// 3-sigma intervals held the truth in 92-100 % of 200 seeds). When H is not positive
 /// definite (a curved or flat valley), each error is instead the half width of the
 /// interval where the profile of chi2 (the other parameters minimised) stays below
-/// c max(1, S_min), and hessian = false. With ec fitted every error is then widened by
-/// 1.5, a factor measured on the coverage benchmark (docs/scaling.md). A parameter whose chi2 (the others at the
+/// c max(1, S_min), and hessian = false. With ec fitted the errors are always the profile's
+/// (the (nu, ec) valley is curved; docs/scaling.md, make bench-coverage), without any
+/// widening factor. A parameter whose chi2 (the others at the
 /// minimum) at an edge of the search box stays below c max(1, S_min) (1 + 3 sqrt(2N)),
 /// within the noise of S itself, or whose minimum lies on the edge of the box (at_bound),
 /// is unconstrained: named in fit.unconstrained, error (upper - lower)/sqrt(12).

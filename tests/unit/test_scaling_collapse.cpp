@@ -321,3 +321,55 @@ TEST_CASE("l_min leaves out the small scales after dividing by the mesh value", 
     how.l_min = 0;
     CHECK(prepare_curves(set, how).fit.curves[0].points.size() == 5);
 }
+
+TEST_CASE("a mesh value known only loosely is an offset the quality absorbs", "[scaling][collapse]")
+{
+    // Scaling a normalised curve's other points by a constant is what an error in its
+    // mesh value does. With a huge mesh error the offset is free and S does not change;
+    // with the mesh value's own error it costs at most the offset's penalty c delta^2 / s^2.
+    auto f = family(0.5, 1.5, 0.05, shapes(0.5)[0].H);
+    CurveSet set = make_family(f);
+    normalize_by_mesh(set);
+    REQUIRE(set.curves[2].norm_err == Approx(0.01));
+    const CollapseParams truth{0.5, 1.5, 0.05};
+    const Quality q0 = CollapseProblem(set, {}).quality(truth);
+    REQUIRE(q0.ok);
+    CurveSet shifted = set;
+    const double delta = 0.05; // five of the mesh value's errors
+    for (auto& p : shifted.curves[2].points)
+        if (!p.mesh) p.y *= std::exp(delta), p.yerr *= std::exp(delta);
+    const Quality q1 = CollapseProblem(shifted, {}).quality(truth);
+    REQUIRE(q1.npoints == q0.npoints);
+    const double N = static_cast<double>(q0.npoints), cost = N * (q1.S - q0.S);
+    INFO("N S rises by " << cost);
+    CHECK(cost > 0);
+    CHECK(cost <= 2 * delta * delta / (0.01 * 0.01) + 1e-6);
+    CurveSet loose = set, loose_shifted = shifted;
+    loose.curves[2].norm_err = loose_shifted.curves[2].norm_err = 1e3;
+    const Quality a = CollapseProblem(loose, {}).quality(truth), b = CollapseProblem(loose_shifted, {}).quality(truth);
+    CHECK(b.S == Approx(a.S).margin(1e-9));
+}
+
+TEST_CASE("with ec fitted and 10 % noise on mesh-normalised curves ec is not pulled to the data",
+          "[scaling][collapse][.][slow]")
+{
+    // make bench-coverage's worst row before the offsets: the mean pull of ec was -3.8
+    // (a noisy mesh value absorbed by sliding the last curve, ec towards eps1 = 0.04).
+    SyntheticFamily f;
+    f.rho = 0.6, f.nu = 1.2, f.ec = 0.05, f.levels = 11, f.L0 = 1, f.rel_err = 0.1;
+    f.eps1 = {0.01, 0.015, 0.02, 0.025, 0.03, 0.035, 0.04};
+    f.H = [](double x) { return std::pow(1 + (x / 8) * (x / 8), 0.3); };
+    double pull = 0;
+    const int seeds = 20;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        gran::Random noise(500 + seed);
+        CurveSet set = make_family(f, &noise);
+        normalize_by_mesh(set);
+        CollapseProblem problem(set, {});
+        FitSettings s;
+        s.fit_ec = true;
+        FitResult r = fit_collapse(problem, s);
+        pull += (r.p.ec - f.ec) / r.err.ec / seeds;
+    }
+    CHECK(std::abs(pull) < 1); // 20 unbiased pulls of unit spread average within +-0.25
+}
