@@ -10,11 +10,12 @@ bench-scaling: tools
 	@BIN=$(BIN) bash data_samples/scaling/bench.sh
 # Coverage of the collapse errors on planted families (issue 13; bench/coverage.cpp):
 # 12 settings (noise 1, 3, 10 %; homo- and heteroscedastic errors; ec fixed and
-# fitted) x COVERAGE_SEEDS ensembles for Houdayer-Hartmann (240 ensembles, about 4 CPU
+# fitted) x COVERAGE_SEEDS ensembles for Houdayer-Hartmann (480 ensembles, about 3 CPU
 # minutes) and x COVERAGE_BAYES_SEEDS for the slower Bayesian method (120, about 4 more),
-# into bench/results/coverage.txt.
+# into bench/results/coverage.txt. Seeds 1..COVERAGE_SEEDS: the error rule was chosen on
+# seeds 1001-1040 (docs/scaling.md), so this table is its validation.
 .PHONY: bench-coverage
-COVERAGE_SEEDS ?= 20
+COVERAGE_SEEDS ?= 40
 COVERAGE_BAYES_SEEDS ?= 10
 bench-coverage: $(B)/bench/coverage
 	{ $(B)/bench/coverage --seeds $(COVERAGE_SEEDS) --method hh; echo; \
