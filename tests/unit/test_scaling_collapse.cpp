@@ -327,13 +327,15 @@ TEST_CASE("a mesh value known only loosely is an offset the quality absorbs", "[
     // Scaling a normalised curve's other points by a constant is what an error in its
     // mesh value does. With a huge mesh error the offset is free and S does not change;
     // with the mesh value's own error it costs at most the offset's penalty c delta^2 / s^2.
-    auto f = family(0.5, 1.5, 0.05, shapes(0.5)[0].H);
+    // H straight in log-log and the curves marked as normalised without dividing them, so
+    // that they collapse exactly (S = 0 with no offset).
+    auto f = family(0.5, 1.5, 0.05, [](double x) { return std::pow(x, 0.7); });
     CurveSet set = make_family(f);
-    normalize_by_mesh(set);
-    REQUIRE(set.curves[2].norm_err == Approx(0.01));
+    for (auto& c : set.curves) c.norm_err = 0.01;
     const CollapseParams truth{0.5, 1.5, 0.05};
     const Quality q0 = CollapseProblem(set, {}).quality(truth);
     REQUIRE(q0.ok);
+    REQUIRE(q0.S < 1e-12);
     CurveSet shifted = set;
     const double delta = 0.05; // five of the mesh value's errors
     for (auto& p : shifted.curves[2].points)
