@@ -20,11 +20,6 @@ constexpr double rejected = 1e30;
 /// sum compares every pair of overlapping points twice (each against the other's curve),
 /// so N S counts the information in the data about twice.
 constexpr double curvature_calibration = 2;
-/// With ec fitted the curvature errors cover the truth too rarely (make bench-coverage:
-/// 50-60 % within one error for rho, nu, ec over 120 planted ensembles, the (nu, ec)
-/// valley being curved and noise pulling ec towards the data): they are widened by
-/// this factor, measured on that benchmark (bench/results/coverage.txt).
-constexpr double fitted_ec_widening = 1.5;
 } // namespace
 
 CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) : m_options(options)
@@ -32,11 +27,18 @@ CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) :
     for (const auto& c : set.curves) {
         LogCurve lc;
         lc.eps1 = c.eps1;
+        const bool normalised = c.norm_err > 0;
+        lc.norm_var = c.norm_err * c.norm_err;
         for (const auto& p : c.points) {
             lc.lnL.push_back(std::log(p.L));
             lc.lny.push_back(std::log(p.y));
             lc.s.push_back(p.yerr / p.y);
+            // ln(y_j / y_mesh): y_j's noise plus the mesh value's; the mesh point is 0 exactly.
+            const bool reference = normalised && p.mesh;
+            lc.own_var.push_back(reference ? 0.0 : lc.s.back() * lc.s.back());
+            lc.tied.push_back(normalised && !p.mesh);
         }
+        m_normalised = m_normalised || normalised;
         if (!lc.lnL.empty()) m_curves.push_back(std::move(lc));
     }
 }
@@ -80,6 +82,19 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
         // no curve can be slid out of the window.
         if (hi[i] < lo[i] + 2) every_curve_compared = false;
     }
+    // The bracketing points of one comparison (only kept for normalised curves).
+    struct Used {
+        std::size_t k, t;
+        double u, w;
+    };
+    std::vector<Used> used;
+    std::vector<double> b;
+    Eigen::MatrixXd A;
+    Eigen::VectorXd g;
+    if (m_normalised) {
+        A = Eigen::MatrixXd::Zero(nc, nc);
+        g = Eigen::VectorXd::Zero(nc);
+    }
     double sum = 0;
     for (std::size_t i = 0; i < nc; ++i) {
         std::size_t compared = 0;
@@ -89,6 +104,7 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
             // in u = X - x0 so that its value at x0 is the intercept.
             double W = 0, Wu = 0, Wuu = 0, Wu3 = 0, Wu4 = 0, Wy = 0, Wuy = 0, Wuuy = 0;
             int contributing = 0;
+            used.clear();
             for (std::size_t k = 0; k < nc; ++k) {
                 if (k == i || hi[k] < lo[k] + 2) continue;
                 const auto first = X[k].begin() + lo[k], last = X[k].begin() + hi[k];
@@ -110,10 +126,13 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                     Wy += w * yk;
                     Wuy += w * u * yk;
                     Wuuy += w * u * u * yk;
+                    if (m_normalised) used.push_back({k, t, u, w});
                 }
             }
             if (contributing == 0) continue;
             double y_fit = 0, v_fit = 0;
+            // y_fit = sum_t (a0 + a1 u_t + a2 u_t^2) w_t Y_t: the coefficients of the fit's value.
+            double a0 = 0, a1 = 0, a2 = 0;
             bool fitted = false;
             if (m_options.quadratic && contributing >= 2) {
                 // Weighted parabola a + b u + c u^2; its value at u = 0 is a, with variance (M^-1)_00.
@@ -122,6 +141,7 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                 if (det > 1e-12 * W * Wuu * Wu4) {
                     y_fit = (c00 * Wy + c01 * Wuy + c02 * Wuuy) / det;
                     v_fit = c00 / det;
+                    a0 = c00 / det, a1 = c01 / det, a2 = c02 / det;
                     fitted = true;
                 }
             }
@@ -130,14 +150,55 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                 if (!(D > 0)) continue;
                 y_fit = (Wuu * Wy - Wu * Wuy) / D;
                 v_fit = Wuu / D;
+                a0 = Wuu / D, a1 = -Wu / D;
             }
-            const double s = m_curves[i].s[j];
+            const auto& ci = m_curves[i];
+            double v_point = ci.s[j] * ci.s[j];
             const double r = Y[i][j] - y_fit;
-            sum += r * r / (s * s + v_fit);
+            if (m_normalised) {
+                // Each point's own noise (the mesh point is exact): Var(y_fit) = sum_t c_t^2 own_t.
+                // The mesh value's noise, shared by a curve, is the offset delta_k fitted below;
+                // r depends on it through b: +1 for the point's own curve, -sum_{t in k, tied} c_t
+                // for each bracketing curve k (a curve's two points are consecutive in `used`).
+                v_fit = 0;
+                b.assign(nc, 0.0);
+                if (ci.tied[j]) b[i] = 1;
+                for (std::size_t a = 0; a < used.size(); a += 2) {
+                    const auto& ck = m_curves[used[a].k];
+                    for (std::size_t e = a; e < a + 2; ++e) {
+                        const double c = (a0 + a1 * used[e].u + a2 * used[e].u * used[e].u) * used[e].w;
+                        v_fit += c * c * ck.own_var[used[e].t];
+                        if (ck.tied[used[e].t]) b[used[a].k] -= c;
+                    }
+                }
+                v_point = ci.own_var[j];
+                const double var = v_point + v_fit;
+                if (!(var > 0)) continue; // a mesh point against another curve's mesh point: no information
+                for (std::size_t a = 0; a < nc; ++a) {
+                    if (b[a] == 0) continue;
+                    g(a) += b[a] * r / var;
+                    for (std::size_t c = 0; c < nc; ++c) A(a, c) += b[a] * b[c] / var;
+                }
+                sum += r * r / var;
+                ++compared;
+                continue;
+            }
+            sum += r * r / (v_point + v_fit);
             ++compared;
         }
         if (hi[i] > lo[i] && compared == 0) every_curve_compared = false;
         q.npoints += compared;
+    }
+    if (m_normalised) {
+        // Profile out the offsets: sum (r + b.delta)^2 / var + c sum delta_k^2 / norm_var_k is
+        // quadratic in delta, its minimum is sum r^2 / var - g^T A^-1 g. The prior term has
+        // HH's factor c, since N S counts each comparison twice; a curve not normalised keeps
+        // delta = 0 (its row of A is empty, g_k = 0).
+        for (std::size_t k = 0; k < nc; ++k)
+            A(k, k) += m_curves[k].norm_var > 0 ? curvature_calibration / m_curves[k].norm_var : 1.0;
+        const Eigen::LLT<Eigen::MatrixXd> llt(A);
+        if (llt.info() == Eigen::Success) sum -= g.dot(llt.solve(g));
+        sum = std::max(sum, 0.0);
     }
     q.ok = q.curves >= 2 && q.npoints > 0 && every_curve_compared &&
            static_cast<double>(q.npoints) >= m_options.min_overlap * static_cast<double>(q.admitted);
@@ -325,23 +386,27 @@ double profile_objective(const std::vector<double>& free, std::vector<double>& /
 }
 
 /// Half width of the interval where the profile of chi2 = N (S - S_min) over parameter d
-/// (the other parameters minimised at each value, from x0) stays below `rise`.
-/// Bounded by the search box.
+/// (the other parameters minimised at each value) stays below `rise`, bounded by the
+/// search box. h: the curvature steps (where chi2 rises by about 4 max(1, S_min)).
+/// Each side is walked outwards from x0, every minimisation starting from the previous
+/// value's optimum with steps h: along a curved valley (nu against ec) the others move
+/// far, and restarting from x0 with small steps stuck on S's jumps and overstated chi2.
 double profile_error(const CollapseProblem& problem, const FitSettings& s, const std::vector<double>& x0, int d,
-                     double h, double N, double S0, double rise)
+                     const double* h, double N, double S0, double rise)
 {
     const int dim = static_cast<int>(x0.size());
     const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
-    auto profile = [&](double value) {
+    auto profile = [&](double value, std::vector<double>& free) {
         ProfileObjective o{&problem, &s, d, value};
         nlopt::opt opt(nlopt::LN_SBPLX, dim - 1);
-        std::vector<double> lo, hi, free, step;
-        for (int k = 0; k < dim; ++k) {
+        std::vector<double> lo, hi, step;
+        for (int k = 0, f = 0; k < dim; ++k) {
             if (k == d) continue;
             lo.push_back(lower[k]);
             hi.push_back(upper[k]);
-            free.push_back(x0[k]);
-            step.push_back(std::max(1e-3 * (upper[k] - lower[k]), 1e-12));
+            free[f] = std::clamp(free[f], lower[k], upper[k]);
+            step.push_back(std::max(std::min(h[k] / 2, std::max(upper[k] - free[f], free[f] - lower[k])), 1e-12));
+            ++f;
         }
         opt.set_lower_bounds(lo);
         opt.set_upper_bounds(hi);
@@ -360,19 +425,24 @@ double profile_error(const CollapseProblem& problem, const FitSettings& s, const
     double width[2];
     for (int side = 0; side < 2; ++side) {
         const double dir = side ? 1 : -1, edge = side ? upper[d] : lower[d];
-        double prev = x0[d], prev_f = 0, step = h / 4;
+        double prev = x0[d], prev_f = 0, step = h[d] / 4;
+        std::vector<double> free;
+        for (int k = 0; k < dim; ++k)
+            if (k != d) free.push_back(x0[k]);
         width[side] = std::abs(edge - x0[d]);
         for (int it = 0; it < 40; ++it) {
             double v = prev + dir * step;
             const bool last = dir > 0 ? v >= edge : v <= edge;
             if (last) v = edge;
-            const double f = profile(v);
+            std::vector<double> tried = free;
+            const double f = profile(v, tried);
+            if (std::isfinite(f)) free = tried; // continue along the valley
             if (f >= rise) {
                 width[side] = std::abs(prev + (v - prev) * (std::isfinite(f) ? (rise - prev_f) / (f - prev_f) : 0) - x0[d]);
                 break;
             }
             if (last) break;
-            prev = v, prev_f = f;
+            prev = v, prev_f = std::max(f, 0.0);
             step *= 1.5;
         }
     }
@@ -468,13 +538,18 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
     } else {
         solved = false;
     }
-    fit.hessian = solved && !s.profile_errors;
+    // With ec fitted the (nu, ec) valley is curved (L* = xi0 Delta^-nu trades nu against ec),
+    // so the local quadratic understates how far it reaches: the profile instead. Measured on
+    // make bench-coverage's planted families (seeds 1001-1040, disjoint from the committed
+    // table's): within 1 / 2 errors, curvature 64 / 90 % for nu and 68 / 89 % for ec, the
+    // profile 70 / 91 % and 75 / 94 %; no widening factor.
+    fit.hessian = solved && !s.profile_errors && !s.fit_ec;
     std::vector<double> err(dim);
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian)
             err[d] = std::sqrt(curvature_calibration * 2 * scale * inv(d, d));
         else // no usable curvature (a curved or flat valley): the profile of chi2
-            err[d] = profile_error(problem, s, x0, d, h[d], N, S0, scale * curvature_calibration);
+            err[d] = profile_error(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
     }
     // An exponent the data do not bound: at an edge of the search box (the other
     // parameters at the optimum) chi2 has not risen beyond what the noise of S alone
@@ -498,8 +573,6 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
         if (!fit.unconstrained.empty()) fit.unconstrained += ' ';
         fit.unconstrained += names[d];
     }
-    if (s.fit_ec)
-        for (auto& e : err) e *= fitted_ec_widening;
     fit.err = {err[0], err[1], s.fit_ec ? err[2] : 0.0};
     widen_unconstrained(fit, s);
 }

@@ -46,7 +46,14 @@ public:
     /// curve that bracket X_ij are fitted by a weighted straight line (weights 1/dY^2),
     /// giving Y_fit and its variance V at X_ij; then
     ///     S = (1/N) sum (Y_ij - Y_fit)^2 / (dY_ij^2 + V)
-    /// over the N points that have at least one bracketing curve. The safeguard (ok)
+    /// over the N points that have at least one bracketing curve. Curves divided by their
+    /// mesh value (Curve::norm_err = s_k > 0) carry that value's noise in every other
+    /// point, the same for the whole curve: treated as independent per point it let the
+    /// fit absorb it by sliding one curve (with ec fitted, ec towards the data). So the
+    /// mesh point counts as exact, dY and V hold each point's own noise only, and each
+    /// normalised curve k gets an offset delta_k added to its other points, with the
+    /// penalty c delta_k^2 / s_k^2 (c = 2, HH's double count); S is minimised over the
+    /// offsets (a linear solve) before dividing by N. The safeguard (ok)
     /// requires at least two curves, N >= min_overlap * admitted, and every curve that
     /// passes min_delta to keep two points in the x window and to have a compared point,
     /// so that curves cannot win by sliding apart or out of the window.
@@ -63,8 +70,15 @@ private:
     struct LogCurve {
         double eps1;
         std::vector<double> lnL, lny, s;
+        /// Variance of each point's own noise, s^2, except 0 for the point a curve was
+        /// normalised by (it is exactly 1 then); and the normalisation's variance, which
+        /// every other point of the curve shares.
+        std::vector<double> own_var;
+        std::vector<char> tied;
+        double norm_var = 0;
     };
     std::vector<LogCurve> m_curves;
+    bool m_normalised = false;  ///< some curve carries a normalisation error
     CollapseOptions m_options;
 };
 
@@ -118,8 +132,9 @@ CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings
 /// 3-sigma intervals held the truth in 92-100 % of 200 seeds). When H is not positive
 /// definite (a curved or flat valley), each error is instead the half width of the
 /// interval where the profile of chi2 (the other parameters minimised) stays below
-/// c max(1, S_min), and hessian = false. With ec fitted every error is then widened by
-/// 1.5, a factor measured on the coverage benchmark (docs/scaling.md). A parameter whose chi2 (the others at the
+/// c max(1, S_min), and hessian = false. With ec fitted the errors are always the profile's
+/// (the (nu, ec) valley is curved; docs/scaling.md, make bench-coverage), without any
+/// widening factor. A parameter whose chi2 (the others at the
 /// minimum) at an edge of the search box stays below c max(1, S_min) (1 + 3 sqrt(2N)),
 /// within the noise of S itself, or whose minimum lies on the edge of the box (at_bound),
 /// is unconstrained: named in fit.unconstrained, error (upper - lower)/sqrt(12).
