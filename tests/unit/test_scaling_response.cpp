@@ -77,32 +77,48 @@ TEST_CASE("the mean of parabolas with shifted vertices peaks at the mean vertex"
     CHECK(p.eps_cv.err == Approx(std::sqrt(ss / 2 / 3)).margin(1e-6));
 }
 
-TEST_CASE("the bootstrap error of eps_cv is the standard error of the vertices", "[scaling][response]")
+namespace {
+
+/// 20 parabolic samples with vertices c_i = 0.003 + scatter N(0, 1) (tau's 0.004 later),
+/// measured with a 2 000-replicate bootstrap; also the mean of the c_i and the standard
+/// error of that mean, sqrt(sum (c_i - c)^2 / n) / sqrt(n), which the bootstrap estimates.
+struct VertexEnsemble {
+    Peaks peaks;
+    double mean = 0, standard_error = 0;
+};
+VertexEnsemble vertex_ensemble(std::uint64_t seed, double scatter, double de, int n)
 {
-    // For vertices c_i the bootstrap estimate is the mean of a resample of the c_i, whose
-    // standard deviation is sqrt(sum (c_i - c)^2 / n) / sqrt(n); checked within 10 %
-    // (the scatter of a 2 000-replicate estimate is about 2 %).
-    Random random(3);
+    Random random(seed);
     std::vector<ResponseCurve> curves;
     std::vector<double> c;
     for (int i = 0; i < 20; ++i) {
-        c.push_back(0.003 + 4e-4 * normal(random));
-        curves.push_back(parabolas(c.back(), c.back() + 0.004, 2e-6, 5001));
+        c.push_back(0.003 + scatter * normal(random));
+        curves.push_back(parabolas(c.back(), c.back() + 0.004, de, n));
     }
-    const auto e = bin_responses(curves, 0);
     PeakSettings s;
     s.bootstrap = 2000;
-    const Peaks p = measure_peaks(e, s);
-    double m = 0, ss = 0;
-    for (double ci : c) m += ci;
-    m /= static_cast<double>(c.size());
-    for (double ci : c) ss += (ci - m) * (ci - m);
-    const double expected = std::sqrt(ss / 20) / std::sqrt(20.0);
-    CHECK(p.errors == "bootstrap");
-    CHECK(p.replicates == 2000);
-    CHECK(p.eps_cv.value == Approx(m).margin(1e-9));
-    CHECK(p.eps_cv.err == Approx(expected).epsilon(0.1));
-    CHECK(p.eps_peak.err == Approx(expected).epsilon(0.1));
+    VertexEnsemble v;
+    v.peaks = measure_peaks(bin_responses(curves, 0), s);
+    double ss = 0;
+    for (double ci : c) v.mean += ci;
+    v.mean /= static_cast<double>(c.size());
+    for (double ci : c) ss += (ci - v.mean) * (ci - v.mean);
+    v.standard_error = std::sqrt(ss / 20) / std::sqrt(20.0);
+    return v;
+}
+
+} // namespace
+
+TEST_CASE("the bootstrap error of eps_cv is the standard error of the vertices", "[scaling][response]")
+{
+    // For vertices c_i the bootstrap estimate is the mean of a resample of the c_i;
+    // checked within 10 % (the scatter of a 2 000-replicate estimate is about 2 %).
+    const VertexEnsemble v = vertex_ensemble(3, 4e-4, 2e-6, 5001);
+    CHECK(v.peaks.errors == "bootstrap");
+    CHECK(v.peaks.replicates == 2000);
+    CHECK(v.peaks.eps_cv.value == Approx(v.mean).margin(1e-9));
+    CHECK(v.peaks.eps_cv.err == Approx(v.standard_error).epsilon(0.1));
+    CHECK(v.peaks.eps_peak.err == Approx(v.standard_error).epsilon(0.1));
 }
 
 TEST_CASE("a vertex scatter far below one bin still has its bootstrap error", "[scaling][response]")
@@ -110,22 +126,9 @@ TEST_CASE("a vertex scatter far below one bin still has its bootstrap error", "[
     // Vertices 0.5 % of a bin apart: every resample's maximum is the same grid point, so
     // a grid-point estimate would report an error of 0; the vertex between the points
     // gives the standard error of the vertices.
-    Random random(5);
-    std::vector<ResponseCurve> curves;
-    std::vector<double> c;
-    for (int i = 0; i < 20; ++i) {
-        c.push_back(0.003 + 5e-8 * normal(random));
-        curves.push_back(parabolas(c.back(), c.back() + 0.004));
-    }
-    PeakSettings s;
-    s.bootstrap = 2000;
-    const Peaks p = measure_peaks(bin_responses(curves, 0), s);
-    double m = 0, ss = 0;
-    for (double ci : c) m += ci;
-    m /= static_cast<double>(c.size());
-    for (double ci : c) ss += (ci - m) * (ci - m);
-    CHECK(p.eps_cv.value == Approx(m).margin(1e-10));
-    CHECK(p.eps_cv.err == Approx(std::sqrt(ss / 20) / std::sqrt(20.0)).epsilon(0.1));
+    const VertexEnsemble v = vertex_ensemble(5, 5e-8, 1e-5, 2001);
+    CHECK(v.peaks.eps_cv.value == Approx(v.mean).margin(1e-10));
+    CHECK(v.peaks.eps_cv.err == Approx(v.standard_error).epsilon(0.1));
 }
 
 TEST_CASE("curves are binned on the common eps1 grid, whatever their row offsets", "[scaling][response]")
