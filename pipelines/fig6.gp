@@ -24,12 +24,18 @@ set ylabel '⟨δγ⟩ L^{ρ_s}'
 set title '(b) collapse of the unsaturated curves' font ',10'
 # Wide ranges of L Δ^ν (a large ν_s) need powers of ten on the axis.
 set format x '10^{%L}'
-set key bottom right title sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g\n%s", rho, rhoe, nu, nue, ec, ece, errs) font ',8'
+# In a collapse the master curve rises to the right: the curves' key goes top left and
+# the fit's numbers bottom right, both clear of the data; the curves left out of the
+# fit are drawn grey without a key entry (panel (a) names them).
+set key top left font ',8'
+set label 1 sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g\n%s", rho, rhoe, nu, nue, ec, ece, errs) \
+    at graph 0.97, graph 0.26 right font ',8'
 plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? 0.85*i/(nc-1.0) : 0) \
      title (word(du, i + 1) eq '1' ? sprintf('Δ = %.2g', real(word(dl, i + 1))) : ''), \
      for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? NaN : $4):5 w yerrorlines pt 6 ps 0.6 dt 2 lc rgb '#888888' \
-     title (word(du, i + 1) eq '1' ? '' : sprintf('Δ = %.2g, not fitted', real(word(dl, i + 1))))
+     notitle
 set format x '% h'
+unset label 1
 unset logscale
 unset grid
 unset key

@@ -48,13 +48,13 @@ percentile() {
 }
 # errnote TABLE: what the errors of a tool's "# param value err" table are, for a legend.
 errnote() {
-    awk '$1 == "#" && $2 == "errors" { k = $3; n = $4 } $1 == "#" && $2 == "unconstrained" { u = u " " $3 }
+    awk '$1 == "#" && $2 == "errors" { k = $3; n = $4 } $1 == "#" && $2 == "unconstrained" { for (i = 3; i <= NF; i++) u = u " " $i }
         $1 == "nsamp" { ns = $2 " " }
         END { if (k == "bootstrap") t = "bootstrap over " ns "whole samples (" n " resamplings)"
               else if (k == "scatter") t = "standard error over " ns "samples"
               else if (k == "curvature" || k == "profile") t = k " of the collapse quality (no bootstrap)"
               else t = "none (one sample)"
-              if (u != "") t = t "; undetermined:" u
+              if (u != "") t = t "\\nundetermined:" u # a second line (gnuplot double-quoted string)
               print "errors: " t }' "$1"
 }
 stage() { cat "$out/stages/$1"; }
@@ -73,7 +73,7 @@ fig1) # DIV_STAGES SHEAR_STAGES BIG_W
     for k in 0 1 2; do stage "p$k"; done > "$dat/windows.dat"
     pk=$out/curves/peaks.txt
     gete() { awk -v p="$1" '$1 == p { print $3 }' "$pk"; }
-    gp fig1.gp "ecv=$(stage cv); epeak=$(stage peak); ecve=$(gete eps_cv); epeake=$(gete eps_peak); errs='$(errnote "$pk")'; bigw=$bigw; h=7"
+    gp fig1.gp "ecv=$(stage cv); epeak=$(stage peak); ecve=$(gete eps_cv); epeake=$(gete eps_peak); errs=\"$(errnote "$pk")\"; bigw=$bigw; h=7"
     ;;
 fig2) # LEVEL W MAP0 MAP1 MAP2
     level=$1 w=$2; shift 2
@@ -121,7 +121,7 @@ fig5) # KIND (div)
     gete() { awk -v p="$1" '$1 == p { print $3 }' "$out/$kind/collapse.txt"; }
     dl=$(awk 'BEGIN { RS = "" } { print $2 }' "$dat/collapsed.dat" | paste -sd' ')
     du=$(awk 'BEGIN { RS = "" } { print $6 }' "$dat/collapsed.dat" | paste -sd' ')
-    gp fig5.gp "kind='$kind'; dl='$dl'; du='$du'; rho=$(get rho); rhoe=$(gete rho); nu=$(get nu); nue=$(gete nu); ec=$(get ec); ece=$(gete ec); errs='$(errnote "$out/$kind/collapse.txt")'"
+    gp fig5.gp "kind='$kind'; dl='$dl'; du='$du'; rho=$(get rho); rhoe=$(gete rho); nu=$(get nu); nue=$(gete nu); ec=$(get ec); ece=$(gete ec); errs=\"$(errnote "$out/$kind/collapse.txt")\""
     ;;
 fig6) # LEVEL SHEAR_DELTAS MEAN... COLLAPSE COLLAPSED SATURATION MAP DMAX
     level=$1 deltas=$2; shift 2
@@ -137,7 +137,7 @@ fig6) # LEVEL SHEAR_DELTAS MEAN... COLLAPSE COLLAPSED SATURATION MAP DMAX
     eps=""; for m in "${means[@]}"; do eps="$eps $(col "$m" eps1 | head -1)"; done
     dl=$(awk 'BEGIN { RS = "" } { print $2 }' "$dat/collapsed.dat" | paste -sd' ')
     du=$(awk 'BEGIN { RS = "" } { print $6 }' "$dat/collapsed.dat" | paste -sd' ')
-    gp fig6.gp "dl='$dl'; du='$du'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; rho=$(get rho 2); rhoe=$(get rho 3); nu=$(get nu 2); nue=$(get nu 3); ec=$(get ec 2); ece=$(get ec 3); errs='$(errnote "$out/shear/collapse.txt")'; cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=4.6"
+    gp fig6.gp "dl='$dl'; du='$du'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; rho=$(get rho 2); rhoe=$(get rho 3); nu=$(get nu 2); nue=$(get nu 3); ec=$(get ec 2); ece=$(get ec 3); errs=\"$(errnote "$out/shear/collapse.txt")\"; cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=4.6"
     ;;
 fig7) # WINDOWS MEAN... DMAX
     windows=$1; shift
