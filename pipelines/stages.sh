@@ -15,6 +15,9 @@ put() { # put NAME VALUE: write-if-changed
     local f=$dir/$1 v
     v=$(awk -v x="$2" 'BEGIN { printf "%.6g\n", x }')
     [ -f "$f" ] && [ "$(cat "$f")" = "$v" ] && return 0
+    # make has already read the stage's old time stamp in this run, so the windows of a
+    # moved stage are recomputed only by the next make: say so.
+    [ -f "$f" ] && echo "stages.sh: stage $1 moved from $(cat "$f") to $v: run make again to recompute its windows (until make -q is quiet)" >&2
     echo "$v" > "$f.tmp.$$" && mv "$f.tmp.$$" "$f"
 }
 put cv "$cv"
