@@ -10,20 +10,9 @@ here=$(dirname "$0")
 dat=$out/plot/$fig
 mkdir -p "$dat" "$figdir"
 
-# gp SCRIPT 'VAR=VALUE; ...': both formats.
-gp() {
-    local script=$1 vars=$2 fmt
-    for fmt in png pdf; do
-        gnuplot -e "fmt='$fmt'; out='$figdir/.$fig.tmp.$fmt'; dir='$dat'; $vars" \
-            "$here/common.gp" "$here/$script"
-        # Cairo stamps the PDF with its creation time; a fixed date of the same
-        # length (the cross-reference offsets stay valid) makes reruns byte-identical.
-        if [ "$fmt" = pdf ]; then
-            LC_ALL=C perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:20000101000000Z)}g' "$figdir/.$fig.tmp.pdf"
-        fi
-        mv "$figdir/.$fig.tmp.$fmt" "$figdir/$fig.$fmt"
-    done
-}
+# gp SCRIPT 'VAR=VALUE; ...': both formats of this figure.
+. "$here/draw.sh"
+gp() { draw "$figdir" "$fig" "$1" "$dat" "$2"; }
 # col FILE NAME...: print the named columns of a table (rows only).
 col() {
     local f=$1; shift

@@ -115,14 +115,8 @@ plot)
         }' "$dir/summary.txt"
     textual=$(awk '!/^#/ && $1 !~ /^[-+0-9.eE]+$/ { t = 1 } END { print t + 0 }' "$dir/summary.txt")
     case $kind in sweep | fss) size='w=11; h=6.5' ;; *) size='w=12; h=9' ;; esac
-    for fmt in png pdf; do
-        gnuplot -e "fmt='$fmt'; out='$dir/.$kind.tmp.$fmt'; dir='$dat'; xname='$xname'; textual=$textual; title='$title'; $size" \
-            "$here/common.gp" "$here/$kind.gp"
-        if [ "$fmt" = pdf ]; then
-            LC_ALL=C perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:20000101000000Z)}g' "$dir/.$kind.tmp.pdf"
-        fi
-        mv "$dir/.$kind.tmp.$fmt" "$dir/$kind.$fmt"
-    done
+    . "$here/draw.sh"
+    draw "$dir" "$kind" "$kind.gp" "$dat" "xname='$xname'; textual=$textual; title='$title'; $size"
     ;;
 *)
     echo "study.sh: unknown command '$cmd' (collect, cells, wide, plot)" >&2

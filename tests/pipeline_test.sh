@@ -71,10 +71,10 @@ numdiff -q -a 1e-15 "$tmp/one.txt" "$tmp/two.txt" > /dev/null 2>&1 && ok "gran-m
 # --- the pipeline end to end -----------------------------------------------------
 # Under OUT_ROOT and FIG_ROOT, so that the studies below find the tiny scale as their
 # base; $tmp/out and $tmp/fig are its folders.
-mkdir -p "$tmp/root/tiny" "$tmp/figroot/tiny"
-ln -s root/tiny "$tmp/out"
+mkdir -p "$tmp/outroot/tiny" "$tmp/figroot/tiny"
+ln -s outroot/tiny "$tmp/out"
 ln -s figroot/tiny "$tmp/fig"
-mk=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny OUT_ROOT="$tmp/root" FIG_ROOT="$tmp/figroot")
+mk=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny OUT_ROOT="$tmp/outroot" FIG_ROOT="$tmp/figroot")
 start=$(date +%s)
 "${mk[@]}" -j2 figures > "$tmp/log" 2>&1 || { tail -20 "$tmp/log" >&2; bad "make figures failed"; exit 1; }
 ok "make figures SCALE=tiny in $(($(date +%s) - start)) s"
@@ -145,7 +145,7 @@ rm "$tmp/fig/fig1.pdf" "$tmp/fig/fig1.png"
 cmp -s "$tmp/fig1-first.pdf" "$tmp/fig/fig1.pdf" && ok "a redrawn PDF is byte-identical" || bad "a redrawn fig1.pdf differs from the first"
 
 # --- studies over scales on the tiny base (make sweep, make fss, make systematics) --
-st=(make --no-print-directory -C "$root" BIN="$bin" STUDY_BASE=tiny OUT_ROOT="$tmp/root" FIG_ROOT="$tmp/figroot"
+st=(make --no-print-directory -C "$root" BIN="$bin" STUDY_BASE=tiny OUT_ROOT="$tmp/outroot" FIG_ROOT="$tmp/figroot"
     SYS_TABLE="$tmp/systematics.txt")
 sw=$tmp/figroot/sweep-window
 # A bad value is named before anything runs.
