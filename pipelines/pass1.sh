@@ -36,6 +36,18 @@ biaxial() {
 }
 # What the run's states depend on (threads do not change results, so they are left out).
 key="pass1 v1 eps $eps curve_every $curve_every ckpt_every $ckpt_every keep $keep_until $keep_every dem $* sample $(cksum < "$sample")"
+# One run per RUN at a time: scales that share pass 1 (a study's variants) may ask for
+# the same run from two makes at once, and two writers in one RUN corrupt it. The
+# second waits here, then finds the run done (RUN/done.key) and leaves it alone.
+mkdir -p "$(dirname "$run")"
+exec 9> "$run.lock"
+flock 9
+if [ -f "$run/done.key" ] && [ "$(cat "$run/done.key")" = "$key" ] && [ -f "$run/curve.txt" ] &&
+   [ "$run/curve.txt" -nt "$sample" ]; then
+    echo "pass1.sh: $run: done meanwhile by another make" >&2
+    exit 0
+fi
+rm -f "$run/done.key"
 if [ -f "$run/last.ckpt" ] && [ -f "$run/run.key" ] && [ "$(cat "$run/run.key")" = "$key" ]; then
     echo "pass1.sh: $run: resuming the stopped run from $run/last.ckpt" >&2
     resume=1
@@ -66,3 +78,4 @@ else
     biaxial "$sample" --until "$eps" --curve "$run/curve.txt" \
         --checkpoint-every "$ckpt_every" "${common[@]}" "$@"
 fi
+echo "$key" > "$run/done.key"

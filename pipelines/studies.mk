@@ -42,11 +42,14 @@ $(S_RUN:%=study-run-%): study-run-%:
 # In the collecting make, each summary is made by its own scale's make: a no-op once
 # the runs above have made it, the plan of that scale under make -n.
 s_summary_rules = $(foreach s,$1,$(eval $(call s_summary,$s): ; +$$(STUDY_MAKE) S_COLLECT= SCALE=$s summary))
-# study_steps SCALES,EXTRA_GOALS_OF_THE_BASE: cost, samples, runs, then the base's extras.
+# study_steps SCALES,EXTRA_GOALS_OF_THE_BASE: cost, samples, the base's pass 1 (the
+# variants that change only the analysis share it: run once, before they start side by
+# side), runs, then the base's extras.
 define study_steps
 	+@for s in $1; do $(S_ASK) SCALE=$$s pipe-cost; done | \
 	    awk '{ print } { sub(/.*estimated /, ""); t += $$1 } END { printf "total: estimated %.0f CPU min\n", t }'
 	+$(STUDY_MAKE) SCALE=$(STUDY_BASE) pipe-samples
+	+$(STUDY_MAKE) SCALE=$(STUDY_BASE) pipe-curves
 	+$(STUDY_MAKE) study-runs S_RUN='$1'
 	$(if $2,+$(STUDY_MAKE) SCALE=$(STUDY_BASE) $2)
 endef
