@@ -4,8 +4,10 @@
 // heteroscedastic errors, ec fixed and fitted; for each, the fraction of ensembles whose
 // true rho, nu, ec lie within 1 and 2 reported errors, and the mean pull
 // (estimate - truth) / error, which shows a bias.
-// Usage: coverage [--seeds N] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh]
-//                 [--quick]   (table on standard output)
+// Usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|quadratic|bayes]
+//                 [--normalize none|mesh] [--quick] [--only fixed|fitted]
+//                 [--dump]   (table on standard output; --dump: every fit on standard error,
+//                             with the profile's rise at the true ec in sigma^2)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -59,8 +61,9 @@ SyntheticFamily family(const Config& c)
 
 int main(int argc, char** argv)
 {
-    int seeds = 20;
+    int seeds = 20, first_seed = 1;
     std::string method = "hh", normalize = "mesh", only;
+    bool dump = false;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
         if (arg == "--seeds" && a + 1 < argc) seeds = std::atoi(argv[++a]);
@@ -68,8 +71,10 @@ int main(int argc, char** argv)
         else if (arg == "--normalize" && a + 1 < argc) normalize = argv[++a];
         else if (arg == "--quick") seeds = 5;
         else if (arg == "--only" && a + 1 < argc) only = argv[++a];
+        else if (arg == "--dump") dump = true;
+        else if (arg == "--first-seed" && a + 1 < argc) first_seed = std::atoi(argv[++a]);
         else {
-            std::fprintf(stderr, "usage: coverage [--seeds N] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh] [--quick]\n");
+            std::fprintf(stderr, "usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh] [--quick] [--only fixed|fitted] [--dump]\n");
             return 2;
         }
     }
@@ -79,13 +84,13 @@ int main(int argc, char** argv)
         for (bool hetero : {false, true})
             for (double noise : {0.01, 0.03, 0.1}) configs.push_back({noise, hetero, fit_ec});
 
-    std::printf("# method %s normalize %s seeds %d\n", method.c_str(), normalize.c_str(), seeds);
+    std::printf("# method %s normalize %s seeds %d..%d\n", method.c_str(), normalize.c_str(), first_seed, first_seed + seeds - 1);
     std::printf("# truth rho %g nu %g ec %g; 7 curves (Delta 0.8 ... 0.2) x 11 scales, ratio 2\n", rho0, nu0, ec0);
     std::printf("# noise errors ec n failed rho_1s rho_2s rho_pull nu_1s nu_2s nu_pull ec_1s ec_2s ec_pull cpu_s\n");
     Tally total[2];
     for (const Config& c : configs) {
         Tally t;
-        for (int seed = 1; seed <= seeds; ++seed) {
+        for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
             Random random(static_cast<std::uint64_t>(seed) * 7919 + static_cast<std::uint64_t>(c.noise * 1000) +
                           (c.hetero ? 100000 : 0) + (c.fit_ec ? 1000000 : 0));
             Preparation how;
@@ -93,6 +98,8 @@ int main(int argc, char** argv)
             Prepared prep = prepare_curves(make_family(family(c), &random), how);
             const auto start = std::chrono::steady_clock::now();
             CollapseParams p, e;
+            std::string flags;
+            double quality = 0, truth_rise = 0;
             try {
                 FitSettings s;
                 s.fit_ec = c.fit_ec;
@@ -111,6 +118,16 @@ int main(int argc, char** argv)
                     FitResult r = fit_collapse(problem, s);
                     p = r.p;
                     e = r.err;
+                    flags = r.unconstrained;
+                    quality = r.q.S;
+                    if (dump && c.fit_ec) {
+                        // Profile chi2 at the true ec (rho, nu refitted), in units of the rise of 1 sigma.
+                        FitSettings t = s;
+                        t.fit_ec = false;
+                        t.errors = false;
+                        const FitResult at = fit_collapse(problem, t);
+                        truth_rise = r.q.npoints * (at.q.S - r.q.S) / (2 * std::max(1.0, r.q.S));
+                    }
                 }
             } catch (const Failure&) {
                 ++t.failed;
@@ -118,6 +135,10 @@ int main(int argc, char** argv)
             }
             t.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const double truth[3] = {rho0, nu0, ec0}, est[3] = {p.rho, p.nu, p.ec}, err[3] = {e.rho, e.nu, e.ec};
+            if (dump)
+                std::fprintf(stderr, "fit %g %s %s %d S %.3f rho %.4f %.4f nu %.4f %.4f ec %.5f %.5f u [%s] truth_dchi2 %.2f\n", c.noise,
+                             c.hetero ? "hetero" : "homo", c.fit_ec ? "fitted" : "fixed", seed, quality, p.rho, e.rho,
+                             p.nu, e.nu, p.ec, e.ec, flags.c_str(), truth_rise);
             ++t.n;
             for (int d = 0; d < (c.fit_ec ? 3 : 2); ++d) {
                 const double dev = std::abs(est[d] - truth[d]);

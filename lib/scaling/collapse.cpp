@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <nlopt.hpp>
@@ -369,6 +370,9 @@ FitResult fit_collapse(const CollapseProblem& problem, FitSettings s)
 
 namespace {
 
+/// Points per free parameter of the coarse grid each profile value also starts from.
+constexpr int profile_grid = 15;
+
 struct ProfileObjective {
     const CollapseProblem* problem;
     const FitSettings* settings;
@@ -385,29 +389,31 @@ double profile_objective(const std::vector<double>& free, std::vector<double>& /
     return q.ok ? q.S : rejected;
 }
 
-/// Half width of the interval where the profile of chi2 = N (S - S_min) over parameter d
-/// (the other parameters minimised at each value) stays below `rise`, bounded by the
-/// search box. h: the curvature steps (where chi2 rises by about 4 max(1, S_min)).
-/// Each side is walked outwards from x0, every minimisation starting from the previous
-/// value's optimum with steps h: along a curved valley (nu against ec) the others move
-/// far, and restarting from x0 with small steps stuck on S's jumps and overstated chi2.
-double profile_error(const CollapseProblem& problem, const FitSettings& s, const std::vector<double>& x0, int d,
-                     const double* h, double N, double S0, double rise)
+struct ProfileReach {
+    double below1, above1; ///< distances to where the profile reaches 1 sigma^2 (rise)
+    double below2, above2; ///< ... and 4 sigma^2 (4 rise)
+};
+
+/// Distances from x0 to the ends of the intervals where the profile of chi2 = N (S - S_min)
+/// over parameter d (the other parameters minimised at each value) stays below `rise`
+/// (one sigma) and 4 rise (two sigma), bounded by the search box. h: the curvature steps
+/// (where chi2 rises by about 4 max(1, S_min)). Each side is walked outwards from x0,
+/// every minimisation starting from the previous value's optimum with steps h: along a
+/// curved valley (nu against ec) the others move far, and restarting from x0 with small
+/// steps stuck on S's jumps and overstated chi2.
+ProfileReach profile_interval(const CollapseProblem& problem, const FitSettings& s, const std::vector<double>& x0,
+                              int d, const double* h, double N, double S0, double rise)
 {
     const int dim = static_cast<int>(x0.size());
     const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
-    auto profile = [&](double value, std::vector<double>& free) {
+    // Local minimisation of the free parameters at a fixed value of parameter d, from x
+    // with initial steps `step`; returns S (rejected when nothing passes the safeguard).
+    auto refine = [&](double value, std::vector<double>& x, const std::vector<double>& step) {
         ProfileObjective o{&problem, &s, d, value};
         nlopt::opt opt(nlopt::LN_SBPLX, dim - 1);
-        std::vector<double> lo, hi, step;
-        for (int k = 0, f = 0; k < dim; ++k) {
-            if (k == d) continue;
-            lo.push_back(lower[k]);
-            hi.push_back(upper[k]);
-            free[f] = std::clamp(free[f], lower[k], upper[k]);
-            step.push_back(std::max(std::min(h[k] / 2, std::max(upper[k] - free[f], free[f] - lower[k])), 1e-12));
-            ++f;
-        }
+        std::vector<double> lo, hi;
+        for (int k = 0; k < dim; ++k)
+            if (k != d) lo.push_back(lower[k]), hi.push_back(upper[k]);
         opt.set_lower_bounds(lo);
         opt.set_upper_bounds(hi);
         opt.set_initial_step(step);
@@ -416,37 +422,82 @@ double profile_error(const CollapseProblem& problem, const FitSettings& s, const
         opt.set_maxeval(1500);
         double f = rejected;
         try {
-            opt.optimize(free, f);
+            opt.optimize(x, f);
         } catch (const std::exception&) {
-            // Keep the best value seen (NLopt leaves it in free / f).
+            // Keep the best value seen (NLopt leaves it in x / f).
         }
-        return f < rejected ? N * (f - S0) : INFINITY;
+        return f;
     };
-    double width[2];
+    // The profile at `value`: the better of a refinement from the previous value's optimum
+    // (free; walking along the valley) and refinements from the best points of a coarse
+    // grid of the free parameters over the box. The walk alone lost the (nu, ec) valley
+    // where it bends fast (ec just above the largest eps1): it overstated the profile there
+    // and ended the interval early, leaving the truth at -3 to -9 errors (bench-coverage).
+    auto profile = [&](double value, std::vector<double>& free) {
+        std::vector<double> step, wide;
+        for (int k = 0, f = 0; k < dim; ++k) {
+            if (k == d) continue;
+            free[f] = std::clamp(free[f], lower[k], upper[k]);
+            step.push_back(std::max(std::min(h[k] / 2, std::max(upper[k] - free[f], free[f] - lower[k])), 1e-12));
+            wide.push_back((upper[k] - lower[k]) / profile_grid);
+            ++f;
+        }
+        double best = refine(value, free, step);
+        // Grid cell g's centre in the free parameters.
+        std::vector<double> x(dim - 1), unused;
+        auto cell_centre = [&](int g) {
+            for (int k = 0, f = 0; k < dim; ++k) {
+                if (k == d) continue;
+                x[f++] = lower[k] + (upper[k] - lower[k]) * (g % profile_grid + 0.5) / profile_grid;
+                g /= profile_grid;
+            }
+        };
+        int cells = 1;
+        for (int k = 1; k < dim; ++k) cells *= profile_grid;
+        std::vector<std::pair<double, int>> grid;
+        ProfileObjective o{&problem, &s, d, value};
+        for (int g = 0; g < cells; ++g) {
+            cell_centre(g);
+            grid.emplace_back(profile_objective(x, unused, &o), g);
+        }
+        const int starts = std::min(2, cells);
+        std::partial_sort(grid.begin(), grid.begin() + starts, grid.end());
+        for (int r = 0; r < starts && grid[r].first < rejected; ++r) {
+            cell_centre(grid[r].second);
+            const double f = refine(value, x, wide);
+            if (f < best) best = f, free = x;
+        }
+        return best < rejected ? N * (best - S0) : INFINITY;
+    };
+    // width[side][k]: the distance to where the profile first reaches (k + 1)^2 rise.
+    double width[2][2];
     for (int side = 0; side < 2; ++side) {
         const double dir = side ? 1 : -1, edge = side ? upper[d] : lower[d];
         double prev = x0[d], prev_f = 0, step = h[d] / 4;
         std::vector<double> free;
         for (int k = 0; k < dim; ++k)
             if (k != d) free.push_back(x0[k]);
-        width[side] = std::abs(edge - x0[d]);
-        for (int it = 0; it < 40; ++it) {
+        width[side][0] = width[side][1] = std::abs(edge - x0[d]);
+        int reached = 0; // levels crossed so far
+        for (int it = 0; it < 60 && reached < 2; ++it) {
             double v = prev + dir * step;
             const bool last = dir > 0 ? v >= edge : v <= edge;
             if (last) v = edge;
             std::vector<double> tried = free;
             const double f = profile(v, tried);
             if (std::isfinite(f)) free = tried; // continue along the valley
-            if (f >= rise) {
-                width[side] = std::abs(prev + (v - prev) * (std::isfinite(f) ? (rise - prev_f) / (f - prev_f) : 0) - x0[d]);
-                break;
+            for (; reached < 2; ++reached) {
+                const double level = (reached + 1) * (reached + 1) * rise;
+                if (f < level) break;
+                const double t = std::isfinite(f) ? std::clamp((level - prev_f) / (f - prev_f), 0.0, 1.0) : 0;
+                width[side][reached] = std::abs(prev + (v - prev) * t - x0[d]);
             }
             if (last) break;
             prev = v, prev_f = std::max(f, 0.0);
             step *= 1.5;
         }
     }
-    return (width[0] + width[1]) / 2;
+    return {width[0][0], width[1][0], width[0][1], width[1][1]};
 }
 
 } // namespace
@@ -539,17 +590,31 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
         solved = false;
     }
     // With ec fitted the (nu, ec) valley is curved (L* = xi0 Delta^-nu trades nu against ec),
-    // so the local quadratic understates how far it reaches: the profile instead. Measured on
-    // make bench-coverage's planted families (seeds 1001-1040, disjoint from the committed
-    // table's): within 1 / 2 errors, curvature 64 / 90 % for nu and 68 / 89 % for ec, the
-    // profile 70 / 91 % and 75 / 94 %; no widening factor.
+    // so the local quadratic understates how far it reaches: the profile instead. Its
+    // interval is lopsided where the optimum lies near an edge of the box (ec just above
+    // the largest eps1: the short side ends at the box, the long side reaches the truth),
+    // so the error is its longer side, not its half width: on make bench-coverage's planted
+    // families the half width left the truth at -3 to -9 errors in such fits while the
+    // profile at the truth had risen by only 1-5 sigma^2 (docs/scaling.md).
     fit.hessian = solved && !s.profile_errors && !s.fit_ec;
     std::vector<double> err(dim);
+    fit.interval_lo = fit.interval_hi = {0, 0, 0};
+    double* lo_of[3] = {&fit.interval_lo.rho, &fit.interval_lo.nu, &fit.interval_lo.ec};
+    double* hi_of[3] = {&fit.interval_hi.rho, &fit.interval_hi.nu, &fit.interval_hi.ec};
     for (int d = 0; d < dim; ++d) {
-        if (fit.hessian)
+        if (fit.hessian) {
             err[d] = std::sqrt(curvature_calibration * 2 * scale * inv(d, d));
-        else // no usable curvature (a curved or flat valley): the profile of chi2
-            err[d] = profile_error(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
+            *lo_of[d] = x0[d] - err[d];
+            *hi_of[d] = x0[d] + err[d];
+        } else { // no usable curvature (a curved or flat valley): the profile of chi2
+            const ProfileReach r = profile_interval(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
+            // A Gaussian-equivalent error: the half width of the one-sigma interval, or half
+            // that of the two-sigma interval where the profile is flatter than a parabola
+            // beyond one sigma (a shelf), so that two errors reach the two-sigma interval.
+            err[d] = std::max((r.below1 + r.above1) / 2, (r.below2 + r.above2) / 4);
+            *lo_of[d] = x0[d] - r.below1;
+            *hi_of[d] = x0[d] + r.above1;
+        }
     }
     // An exponent the data do not bound: at an edge of the search box (the other
     // parameters at the optimum) chi2 has not risen beyond what the noise of S alone

@@ -100,6 +100,9 @@ struct FitSettings {
 
 struct FitResult {
     CollapseParams p, err;
+    /// The one-sigma interval [interval_lo, interval_hi] of each fitted parameter: the
+    /// profile's (lopsided where the valley is) or p -+ err from the curvature.
+    CollapseParams interval_lo, interval_hi;
     Quality q;
     bool hessian = true;   ///< false when the curvature matrix was not positive definite
     std::string at_bound;  ///< names of the parameters on the edge of the search box
@@ -130,11 +133,12 @@ CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings
 /// compares every overlapping pair of points twice (each against the other's curve), so
 /// N S counts the information about twice (planted families confirm it: with c = 1 the
 /// 3-sigma intervals held the truth in 92-100 % of 200 seeds). When H is not positive
-/// definite (a curved or flat valley), each error is instead the half width of the
-/// interval where the profile of chi2 (the other parameters minimised) stays below
-/// c max(1, S_min), and hessian = false. With ec fitted the errors are always the profile's
-/// (the (nu, ec) valley is curved; docs/scaling.md, make bench-coverage), without any
-/// widening factor. A parameter whose chi2 (the others at the
+/// definite (a curved or flat valley), each error comes instead from the profile of chi2
+/// (the other parameters minimised): with w1, w2 the widths of the intervals where it
+/// stays below c max(1, S_min) and 4 c max(1, S_min), err = max(w1 / 2, w2 / 4), and
+/// interval_lo/hi hold the one-sigma interval; hessian = false. With ec fitted the errors
+/// are always the profile's (the (nu, ec) valley is curved; docs/scaling.md, make
+/// bench-coverage), without any widening factor. A parameter whose chi2 (the others at the
 /// minimum) at an edge of the search box stays below c max(1, S_min) (1 + 3 sqrt(2N)),
 /// within the noise of S itself, or whose minimum lies on the edge of the box (at_bound),
 /// is unconstrained: named in fit.unconstrained, error (upper - lower)/sqrt(12).

@@ -375,3 +375,34 @@ TEST_CASE("with ec fitted and 10 % noise on mesh-normalised curves ec is not pul
     }
     CHECK(std::abs(pull) < 1); // 20 unbiased pulls of unit spread average within +-0.25
 }
+
+TEST_CASE("a profile that flattens beyond one sigma widens the error to the two-sigma reach",
+          "[scaling][collapse]")
+{
+    // make bench-coverage's 10 % homoscedastic row with ec fitted, seed 4: ec lands just
+    // above the largest eps1 (0.04), where the (nu, ec) valley bends; the profile rises
+    // fast to one sigma, then stays on a shelf that reaches the true ec = 0.05 (where it has
+    // risen by 1.2 sigma^2 only). The half width of the one-sigma interval gave
+    // ec 0.0432 +- 0.0014, the truth 5 errors away.
+    SyntheticFamily f;
+    f.rho = 0.6, f.nu = 1.2, f.ec = 0.05, f.levels = 11, f.L0 = 1, f.ratio = 2, f.rel_err = 0.1;
+    f.eps1 = {0.01, 0.015, 0.02, 0.025, 0.03, 0.035, 0.04};
+    f.H = [](double x) { return std::pow(1 + (x / 8) * (x / 8), 0.3); };
+    gran::Random noise(4 * 7919 + 100 + 1000000); // bench/coverage.cpp's seed
+    Preparation how;
+    how.normalize = true;
+    const Prepared prep = prepare_curves(make_family(f, &noise), how);
+    CollapseProblem problem(prep.fit, {});
+    FitSettings s;
+    s.fit_ec = true;
+    s.ec = f.ec;
+    const FitResult r = fit_collapse(problem, s);
+    REQUIRE_FALSE(r.hessian);
+    INFO("ec " << r.p.ec << " +- " << r.err.ec << ", one-sigma interval [" << r.interval_lo.ec << ", "
+               << r.interval_hi.ec << "]");
+    CHECK(r.p.ec < 0.045); // the case still is the lopsided one
+    CHECK(r.interval_lo.ec <= r.p.ec);
+    CHECK(r.interval_hi.ec >= r.p.ec);
+    CHECK(r.err.ec >= (r.interval_hi.ec - r.interval_lo.ec) / 2);
+    CHECK(std::abs(r.p.ec - f.ec) <= 2 * r.err.ec); // within the two-sigma reach
+}
