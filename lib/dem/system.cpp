@@ -1015,7 +1015,15 @@ void System::advance()
     const bool govern = adaptive_threads && max_threads > 1 && size() >= parallel_threshold;
     if (govern) {
         m_gov.set_max(max_threads);
-        m_nt = m_gov.threads();
+        const int nt = m_gov.threads();
+        // A one-thread probe right after steps on more threads: end OpenMP's worker threads
+        // first. Left alone, an idle worker spins for about 5 ms (GOMP's default spin count)
+        // and, beside busy processes, takes the core from this thread: the probe measured
+        // 640-720 us per step instead of 300 (N = 10 000), and all threads then won against
+        // it. The next step on more threads starts them again (beside busy processes the
+        // new worker waits about 20 ms for a core, which cuts that probe short at once).
+        if (nt == 1 && m_nt > 1 && m_gov.probing_one()) omp_pause_resource_all(omp_pause_soft);
+        m_nt = nt;
     } else {
         m_nt = max_threads;
     }

@@ -28,6 +28,8 @@ public:
     int max() const { return m_max; }
     /// Threads for the coming step.
     int threads() const { return m_phase == Phase::probe_one ? 1 : m_phase == Phase::run ? m_choice : m_max; }
+    /// True during the one-thread probe.
+    bool probing_one() const { return m_phase == Phase::probe_one; }
     /// The wall time of the step just done with threads().
     void record(double seconds);
     /// Steps run on one thread / on max() threads so far (for reports and tests).
