@@ -9,7 +9,8 @@ void ThreadGovernor::set_max(int t)
     if (t < 1) t = 1;
     if (t == m_max) return;
     m_max = t;
-    m_choice = t;
+    m_choice = 1; // so that all threads must win two probes in a row at the start too
+    m_wins = 0;
     m_period = m_base_period;
     m_phase = Phase::probe_one;
     m_count = 0;
@@ -30,6 +31,7 @@ void ThreadGovernor::choose(int threads)
     m_phase = Phase::run;
     m_count = 0;
     m_time_max = 0;
+    m_wins = 0;
 }
 
 void ThreadGovernor::record(double seconds)
@@ -50,7 +52,18 @@ void ThreadGovernor::record(double seconds)
         m_time_max_all += seconds;
         if (m_count > m_settle) m_time_max += seconds;
         if (m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1); // it cannot win
-        else if (m_count == m_probe) choose(m_time_max < margin * m_time_one ? m_max : 1);
+        else if (m_count == m_probe) {
+            if (m_time_max >= margin * m_time_one) choose(1);
+            // A switch from one thread to all needs a second win in a row: beside busy
+            // processes a 44-step probe is three or four scheduler slices, and all threads
+            // win one by chance (then lose 1.1 to 2.5 times the time until the watchdog fires).
+            else if (m_choice > 1 || ++m_wins == 2) choose(m_max);
+            else {
+                m_phase = Phase::probe_one;
+                m_count = 0;
+                m_time_one = 0;
+            }
+        }
         break;
     case Phase::run:
         if (m_choice > 1) {
@@ -58,7 +71,10 @@ void ThreadGovernor::record(double seconds)
             // (the machine may get busy in the middle of a stretch).
             m_time_max += seconds;
             if (m_count % (m_probe - m_settle) == 0) {
-                if (m_time_max > m_time_one) m_count = m_period;
+                if (m_time_max > m_time_one) {
+                    m_count = m_period;
+                    m_choice = 1; // all threads lost: they must win twice again
+                }
                 m_time_max = 0;
             }
         }

@@ -11,10 +11,12 @@ namespace gran::dem {
 /// Probes one thread for a few steps, then all threads, and runs the faster for a
 /// stretch before probing again. A probe of all threads stops as soon as it cannot win
 /// (its time already exceeds the one-thread probe's), so a busy machine costs little;
-/// all threads must beat one by 10 % to be chosen, and while they run each window of
-/// probe - settle steps must stay faster than the one-thread probe, or the governor
-/// probes again at once. Each time one thread wins the stretch doubles (up to
-/// max_period), so the probes become rare while the machine stays busy.
+/// all threads must beat one by 10 % to be chosen, in two probes in a row when one thread
+/// ran before (a probe is a few scheduler slices long: beside busy processes all threads
+/// win one by chance), and while they run each window of probe - settle steps must stay
+/// faster than the one-thread probe, or the governor probes again at once. Each time one
+/// thread wins the stretch doubles (up to max_period), so the probes become rare while
+/// the machine stays busy.
 /// Pure bookkeeping: the caller times the steps.
 class ThreadGovernor {
 public:
@@ -44,7 +46,7 @@ private:
     int m_probe, m_settle, m_base_period, m_max_period, m_period;
     int m_max = 1, m_choice = 1;
     Phase m_phase = Phase::probe_one;
-    int m_count = 0;
+    int m_count = 0, m_wins = 0;
     double m_time_one = 0, m_time_max = 0, m_time_max_all = 0;
     std::int64_t m_single = 0, m_multi = 0;
 };

@@ -22,12 +22,33 @@ TEST_CASE("the governor runs on all threads when they are faster", "[dem][thread
     feed(g, 10, 1.0, 0.5);
     CHECK(g.threads() == 2); // then all
     feed(g, 10, 1.0, 0.5);
-    CHECK(g.threads() == 2); // all won: a stretch of 100 steps on all
+    CHECK(g.threads() == 1); // all won once: the switch needs a second win in a row
+    feed(g, 10, 1.0, 0.5);
+    CHECK(g.threads() == 2);
+    feed(g, 10, 1.0, 0.5);
+    CHECK(g.threads() == 2); // all won twice: a stretch of 100 steps on all
     CHECK(g.period() == 100);
     feed(g, 100, 1.0, 0.5);
     CHECK(g.threads() == 1); // and the next probe
-    CHECK(g.steps_single() == 10);
-    CHECK(g.steps_multi() == 110);
+    CHECK(g.steps_single() == 20);
+    CHECK(g.steps_multi() == 120);
+    // while on all threads, one win per probe keeps them
+    feed(g, 20, 1.0, 0.5);
+    CHECK(g.threads() == 2);
+    CHECK(g.steps_single() == 30);
+}
+
+TEST_CASE("one win of all threads by chance does not switch to them", "[dem][threads]")
+{
+    ThreadGovernor g(10, 2, 100);
+    g.set_max(2);
+    feed(g, 20, 1.0, 0.5); // a lucky probe: all threads win
+    CHECK(g.threads() == 1);
+    feed(g, 10, 1.0, 0.5); // the one-thread probe again
+    feed(g, 10, 1.0, 0.95); // all threads lose the second (0.95 is not 10 % faster)
+    CHECK(g.threads() == 1);
+    CHECK(g.period() == 200); // one thread won: the stretch doubles
+    CHECK(g.steps_multi() == 20);
 }
 
 TEST_CASE("on a busy machine the governor cuts the losing probe short and probes less often", "[dem][threads]")
@@ -45,8 +66,8 @@ TEST_CASE("on a busy machine the governor cuts the losing probe short and probes
     feed(g, 400 + 10 + 5, 1.0, 3.0);
     CHECK(g.period() == 400); // capped
     CHECK(g.steps_multi() == 15);
-    // the machine became idle again: all threads win the next probe, back to the base stretch
-    feed(g, 400 + 10 + 10, 1.0, 0.5);
+    // the machine became idle again: all threads win the next two probes, back to the base stretch
+    feed(g, 400 + 10 + 10 + 10 + 10, 1.0, 0.5);
     CHECK(g.threads() == 2);
     CHECK(g.period() == 100);
 }
@@ -55,7 +76,7 @@ TEST_CASE("while all threads run, a machine that gets busy sends the governor ba
 {
     ThreadGovernor g(10, 2, 1000);
     g.set_max(2);
-    feed(g, 20, 1.0, 0.5); // probes: all threads win
+    feed(g, 40, 1.0, 0.5); // probes: all threads win twice
     CHECK(g.threads() == 2);
     feed(g, 40, 1.0, 0.5); // five windows of 8 steps, each faster than one thread (4 < 8)
     CHECK(g.threads() == 2);
@@ -64,6 +85,12 @@ TEST_CASE("while all threads run, a machine that gets busy sends the governor ba
     // and all threads must win by 10 %: 0.95 of one thread is not enough
     feed(g, 20, 1.0, 0.95);
     CHECK(g.threads() == 1);
+    // having lost, all threads must win twice again (after the doubled stretch of 2000)
+    CHECK(g.period() == 2000);
+    feed(g, 2000 + 20, 1.0, 0.5);
+    CHECK(g.threads() == 1);
+    feed(g, 20, 1.0, 0.5);
+    CHECK(g.threads() == 2);
 }
 
 TEST_CASE("a catastrophically slow start of the all-threads probe ends it", "[dem][threads]")
