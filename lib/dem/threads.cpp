@@ -51,7 +51,10 @@ void ThreadGovernor::record(double seconds)
     case Phase::probe_max:
         m_time_max_all += seconds;
         if (m_count > m_settle) m_time_max += seconds;
-        if (m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1); // it cannot win
+        // It cannot win; or one step took longer than the whole one-thread probe: beside
+        // busy processes the first step waits for the woken worker to get a core (21-49 ms
+        // against a 13-47 ms probe at N = 10 000), on an idle machine a few ms at most.
+        if (seconds > m_time_one || m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1);
         else if (m_count == m_probe) {
             if (m_time_max >= margin * m_time_one) choose(1);
             // A switch from one thread to all needs a second win in a row: beside busy

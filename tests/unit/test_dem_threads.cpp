@@ -100,6 +100,18 @@ TEST_CASE("a catastrophically slow start of the all-threads probe ends it", "[de
     feed(g, 10, 1.0, 1.0);
     g.record(100.0); // a settling step that took a whole scheduling delay
     CHECK(g.threads() == 1);
+    // one step longer than the whole one-thread probe (8 counted seconds) also ends it
+    ThreadGovernor w(10, 2, 100);
+    w.set_max(2);
+    feed(w, 10, 1.0, 1.0);
+    w.record(7.0); // a slow first step on all threads (the woken worker) is allowed
+    CHECK(w.threads() == 2);
+    ThreadGovernor v(10, 2, 100);
+    v.set_max(2);
+    feed(v, 10, 1.0, 1.0);
+    v.record(9.0);
+    CHECK(v.threads() == 1);
+    CHECK(v.steps_multi() == 1);
     ThreadGovernor one;
     one.set_max(1);
     feed(one, 500, 1.0, 1.0);
