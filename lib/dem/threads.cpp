@@ -74,10 +74,10 @@ void ThreadGovernor::record(double seconds)
             // (the machine may get busy in the middle of a stretch).
             m_time_max += seconds;
             if (m_count % (m_probe - m_settle) == 0) {
-                if (m_time_max > m_time_one) {
-                    m_count = m_period;
-                    m_choice = 1; // all threads lost: they must win twice again
-                }
+                // Slower than one thread: probe again. All threads stay the choice, so one
+                // won probe brings them back (a rebuild or a short burst of another job
+                // fires this on an idle machine; a lost probe needs two wins again).
+                if (m_time_max > m_time_one) m_count = m_period;
                 m_time_max = 0;
             }
         }

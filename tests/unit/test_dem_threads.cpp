@@ -118,3 +118,21 @@ TEST_CASE("a catastrophically slow start of the all-threads probe ends it", "[de
     CHECK(one.threads() == 1);
     CHECK(one.steps_multi() == 0);
 }
+
+TEST_CASE("after one slow window of all threads, one won probe brings them back", "[dem][threads]")
+{
+    // An idle machine with a hiccup (a neighbour-list rebuild, a short burst of another
+    // job): the watchdog sends the governor back to probing, and all threads, still the
+    // choice, need to win that probe only once (needing two wins again kept N = 10 000
+    // runs of 4 000 steps on one thread for most of their time on the idle machine).
+    ThreadGovernor g(10, 2, 1000);
+    g.set_max(2);
+    feed(g, 40, 1.0, 0.5); // probes: all threads win twice
+    REQUIRE(g.threads() == 2);
+    feed(g, 8, 1.0, 1.5); // one slow window: probing again
+    CHECK(g.threads() == 1);
+    feed(g, 10, 1.0, 0.5); // the one-thread probe
+    feed(g, 10, 1.0, 0.5); // all threads win it once
+    CHECK(g.threads() == 2);
+    CHECK(g.period() == 1000);
+}
