@@ -6,8 +6,11 @@
 // (estimate - truth) / error, which shows a bias.
 // Usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|quadratic|bayes]
 //                 [--normalize none|mesh] [--quick] [--only fixed|fitted]
-//                 [--dump]   (table on standard output; --dump: every fit on standard error,
-//                             with the profile's rise at the true ec in sigma^2)
+//                 [--dump] [--intervals]
+// Table on standard output; --dump: every fit on standard error, with the profile's rise
+// at the true ec in sigma^2; --intervals: the truth inside the reported one- and
+// two-sigma intervals (gran-collapse's # interval lines, lopsided where the profile is)
+// instead of within 1 and 2 errors of the estimate.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,7 +66,7 @@ int main(int argc, char** argv)
 {
     int seeds = 20, first_seed = 1;
     std::string method = "hh", normalize = "mesh", only;
-    bool dump = false;
+    bool dump = false, intervals = false;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
         if (arg == "--seeds" && a + 1 < argc) seeds = std::atoi(argv[++a]);
@@ -72,9 +75,10 @@ int main(int argc, char** argv)
         else if (arg == "--quick") seeds = 5;
         else if (arg == "--only" && a + 1 < argc) only = argv[++a];
         else if (arg == "--dump") dump = true;
+        else if (arg == "--intervals") intervals = true;
         else if (arg == "--first-seed" && a + 1 < argc) first_seed = std::atoi(argv[++a]);
         else {
-            std::fprintf(stderr, "usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh] [--quick] [--only fixed|fitted] [--dump]\n");
+            std::fprintf(stderr, "usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh] [--quick] [--only fixed|fitted] [--dump] [--intervals]\n");
             return 2;
         }
     }
@@ -84,7 +88,8 @@ int main(int argc, char** argv)
         for (bool hetero : {false, true})
             for (double noise : {0.01, 0.03, 0.1}) configs.push_back({noise, hetero, fit_ec});
 
-    std::printf("# method %s normalize %s seeds %d..%d\n", method.c_str(), normalize.c_str(), first_seed, first_seed + seeds - 1);
+    std::printf("# method %s normalize %s seeds %d..%d coverage %s\n", method.c_str(), normalize.c_str(), first_seed,
+                first_seed + seeds - 1, intervals ? "intervals" : "errors");
     std::printf("# truth rho %g nu %g ec %g; 7 curves (Delta 0.8 ... 0.2) x 11 scales, ratio 2\n", rho0, nu0, ec0);
     std::printf("# noise errors ec n failed rho_1s rho_2s rho_pull nu_1s nu_2s nu_pull ec_1s ec_2s ec_pull cpu_s\n");
     Tally total[2];
@@ -97,7 +102,7 @@ int main(int argc, char** argv)
             how.normalize = normalize == "mesh";
             Prepared prep = prepare_curves(make_family(family(c), &random), how);
             const auto start = std::chrono::steady_clock::now();
-            CollapseParams p, e;
+            CollapseParams p, e, lo[2], hi[2];
             std::string flags;
             double quality = 0, truth_rise = 0;
             try {
@@ -111,6 +116,10 @@ int main(int argc, char** argv)
                     const BayesResult r = bayes_collapse(prep.fit, {}, b);
                     p = r.p;
                     e = r.err;
+                    for (int k = 0; k < 2; ++k) {
+                        lo[k] = {p.rho - (k + 1) * e.rho, p.nu - (k + 1) * e.nu, p.ec - (k + 1) * e.ec};
+                        hi[k] = {p.rho + (k + 1) * e.rho, p.nu + (k + 1) * e.nu, p.ec + (k + 1) * e.ec};
+                    }
                 } else {
                     CollapseOptions o;
                     o.quadratic = method == "quadratic";
@@ -120,6 +129,7 @@ int main(int argc, char** argv)
                     e = r.err;
                     flags = r.unconstrained;
                     quality = r.q.S;
+                    for (int k = 0; k < 2; ++k) lo[k] = r.interval_lo[k], hi[k] = r.interval_hi[k];
                     if (dump && c.fit_ec) {
                         // Profile chi2 at the true ec (rho, nu refitted), in units of the rise of 1 sigma.
                         FitSettings t = s;
@@ -142,8 +152,17 @@ int main(int argc, char** argv)
             ++t.n;
             for (int d = 0; d < (c.fit_ec ? 3 : 2); ++d) {
                 const double dev = std::abs(est[d] - truth[d]);
-                t.in1[d] += dev <= err[d];
-                t.in2[d] += dev <= 2 * err[d];
+                if (intervals) {
+                    auto inside = [&](int k) {
+                        const double l[3] = {lo[k].rho, lo[k].nu, lo[k].ec}, h[3] = {hi[k].rho, hi[k].nu, hi[k].ec};
+                        return l[d] <= truth[d] && truth[d] <= h[d];
+                    };
+                    t.in1[d] += inside(0);
+                    t.in2[d] += inside(1);
+                } else {
+                    t.in1[d] += dev <= err[d];
+                    t.in2[d] += dev <= 2 * err[d];
+                }
                 t.pull[d] += err[d] > 0 ? (est[d] - truth[d]) / err[d] : 0;
             }
         }

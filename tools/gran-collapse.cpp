@@ -117,17 +117,19 @@ int main(int argc, char** argv)
         } else {
             meta.emplace_back("errors", method == "bayes" ? "posterior" : fit.hessian ? "curvature" : "profile");
             if (method != "bayes" && !fit.hessian) {
-                // The profile's one-sigma intervals, lopsided where the valley is (the err
-                // column is their Gaussian equivalent: docs/scaling.md).
-                std::string text;
-                auto add = [&](const char* name, double lo, double hi) {
-                    text += std::string(text.empty() ? "" : " ") + name + " " + gran::cli::format_number(lo) + " " +
-                            gran::cli::format_number(hi);
-                };
-                add("rho", fit.interval_lo.rho, fit.interval_hi.rho);
-                add("nu", fit.interval_lo.nu, fit.interval_hi.nu);
-                if (fit_ec) add("ec", fit.interval_lo.ec, fit.interval_hi.ec);
-                meta.emplace_back("interval", text);
+                // The profile's one- and two-sigma intervals, lopsided where the valley is
+                // (the err column is their Gaussian equivalent: docs/scaling.md).
+                for (int k = 0; k < 2; ++k) {
+                    std::string text;
+                    auto add = [&](const char* name, double lo, double hi) {
+                        text += std::string(text.empty() ? "" : " ") + name + " " + gran::cli::format_number(lo) +
+                                " " + gran::cli::format_number(hi);
+                    };
+                    add("rho", fit.interval_lo[k].rho, fit.interval_hi[k].rho);
+                    add("nu", fit.interval_lo[k].nu, fit.interval_hi[k].nu);
+                    if (fit_ec) add("ec", fit.interval_lo[k].ec, fit.interval_hi[k].ec);
+                    meta.emplace_back(k == 0 ? "interval-1sigma" : "interval-2sigma", text);
+                }
             }
         }
         // A minimum on the edge of the search box is no minimum: say so in the output.

@@ -591,29 +591,32 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
     }
     // With ec fitted the (nu, ec) valley is curved (L* = xi0 Delta^-nu trades nu against ec),
     // so the local quadratic understates how far it reaches: the profile instead. Its
-    // interval is lopsided where the optimum lies near an edge of the box (ec just above
-    // the largest eps1: the short side ends at the box, the long side reaches the truth),
-    // so the error is its longer side, not its half width: on make bench-coverage's planted
-    // families the half width left the truth at -3 to -9 errors in such fits while the
-    // profile at the truth had risen by only 1-5 sigma^2 (docs/scaling.md).
+    // intervals are lopsided where the optimum lies near an edge of the box (ec just above
+    // the largest eps1), and it may flatten beyond one sigma (a shelf reaching the truth):
+    // on make bench-coverage's planted families the one-sigma half width left the truth at
+    // -3 to -9 errors in such fits, while the profile at the truth had risen by only
+    // 1.4-4.7 sigma^2 (docs/scaling.md).
     fit.hessian = solved && !s.profile_errors && !s.fit_ec;
     std::vector<double> err(dim);
-    fit.interval_lo = fit.interval_hi = {0, 0, 0};
-    double* lo_of[3] = {&fit.interval_lo.rho, &fit.interval_lo.nu, &fit.interval_lo.ec};
-    double* hi_of[3] = {&fit.interval_hi.rho, &fit.interval_hi.nu, &fit.interval_hi.ec};
+    for (int k = 0; k < 2; ++k) fit.interval_lo[k] = fit.interval_hi[k] = {0, 0, 0};
+    auto set_interval = [&fit](int k, int d, double lo, double hi) {
+        double* l[3] = {&fit.interval_lo[k].rho, &fit.interval_lo[k].nu, &fit.interval_lo[k].ec};
+        double* h[3] = {&fit.interval_hi[k].rho, &fit.interval_hi[k].nu, &fit.interval_hi[k].ec};
+        *l[d] = lo;
+        *h[d] = hi;
+    };
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian) {
             err[d] = std::sqrt(curvature_calibration * 2 * scale * inv(d, d));
-            *lo_of[d] = x0[d] - err[d];
-            *hi_of[d] = x0[d] + err[d];
+            for (int k = 0; k < 2; ++k) set_interval(k, d, x0[d] - (k + 1) * err[d], x0[d] + (k + 1) * err[d]);
         } else { // no usable curvature (a curved or flat valley): the profile of chi2
             const ProfileReach r = profile_interval(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
             // A Gaussian-equivalent error: the half width of the one-sigma interval, or half
             // that of the two-sigma interval where the profile is flatter than a parabola
             // beyond one sigma (a shelf), so that two errors reach the two-sigma interval.
             err[d] = std::max((r.below1 + r.above1) / 2, (r.below2 + r.above2) / 4);
-            *lo_of[d] = x0[d] - r.below1;
-            *hi_of[d] = x0[d] + r.above1;
+            set_interval(0, d, x0[d] - r.below1, x0[d] + r.above1);
+            set_interval(1, d, x0[d] - r.below2, x0[d] + r.above2);
         }
     }
     // An exponent the data do not bound: at an edge of the search box (the other
@@ -644,16 +647,19 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
 
 void widen_unconstrained(FitResult& fit, const FitSettings& s)
 {
-    auto widen = [&](const char* name, double& err, double lo, double hi) {
+    // An unconstrained parameter may lie anywhere in the box: so do its intervals.
+    auto widen = [&](const char* name, double CollapseParams::*field, double lo, double hi) {
         const std::string& u = fit.unconstrained;
         const std::string n = name;
         for (std::size_t at = u.find(n); at != std::string::npos; at = u.find(n, at + 1))
-            if ((at == 0 || u[at - 1] == ' ') && (at + n.size() == u.size() || u[at + n.size()] == ' '))
-                err = std::max(err, (hi - lo) / std::sqrt(12.0));
+            if ((at == 0 || u[at - 1] == ' ') && (at + n.size() == u.size() || u[at + n.size()] == ' ')) {
+                fit.err.*field = std::max(fit.err.*field, (hi - lo) / std::sqrt(12.0));
+                for (int k = 0; k < 2; ++k) fit.interval_lo[k].*field = lo, fit.interval_hi[k].*field = hi;
+            }
     };
-    widen("rho", fit.err.rho, s.rho_min, s.rho_max);
-    widen("nu", fit.err.nu, s.nu_min, s.nu_max);
-    if (s.fit_ec) widen("ec", fit.err.ec, s.ec_min, s.ec_max);
+    widen("rho", &CollapseParams::rho, s.rho_min, s.rho_max);
+    widen("nu", &CollapseParams::nu, s.nu_min, s.nu_max);
+    if (s.fit_ec) widen("ec", &CollapseParams::ec, s.ec_min, s.ec_max);
 }
 
 std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::vector<Curve>& excluded,

@@ -100,9 +100,10 @@ struct FitSettings {
 
 struct FitResult {
     CollapseParams p, err;
-    /// The one-sigma interval [interval_lo, interval_hi] of each fitted parameter: the
-    /// profile's (lopsided where the valley is) or p -+ err from the curvature.
-    CollapseParams interval_lo, interval_hi;
+    /// The one- and two-sigma intervals [interval_lo[k], interval_hi[k]] (k = 0, 1) of each
+    /// fitted parameter: the profile's (lopsided where the valley is), or p -+ (k + 1) err
+    /// from the curvature.
+    CollapseParams interval_lo[2], interval_hi[2];
     Quality q;
     bool hessian = true;   ///< false when the curvature matrix was not positive definite
     std::string at_bound;  ///< names of the parameters on the edge of the search box
@@ -136,7 +137,7 @@ CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings
 /// definite (a curved or flat valley), each error comes instead from the profile of chi2
 /// (the other parameters minimised): with w1, w2 the widths of the intervals where it
 /// stays below c max(1, S_min) and 4 c max(1, S_min), err = max(w1 / 2, w2 / 4), and
-/// interval_lo/hi hold the one-sigma interval; hessian = false. With ec fitted the errors
+/// interval_lo/hi hold the one- and two-sigma intervals; hessian = false. With ec fitted the errors
 /// are always the profile's (the (nu, ec) valley is curved; docs/scaling.md, make
 /// bench-coverage), without any widening factor. A parameter whose chi2 (the others at the
 /// minimum) at an edge of the search box stays below c max(1, S_min) (1 + 3 sqrt(2N)),
@@ -145,7 +146,7 @@ CollapseParams refine_collapse(const CollapseProblem& problem, const FitSettings
 void curvature_errors(const CollapseProblem& problem, const FitSettings& settings, FitResult& fit);
 
 /// Raise the error of every parameter named in fit.unconstrained to (upper - lower)/sqrt(12),
-/// the spread of a value anywhere in the search box (also after a bootstrap, whose refits
+/// the spread of a value anywhere in the search box, and widen its intervals to the box (also after a bootstrap, whose refits
 /// from the optimum would otherwise stay put on a flat quality). settings: resolved ranges.
 void widen_unconstrained(FitResult& fit, const FitSettings& settings);
 

@@ -398,11 +398,15 @@ TEST_CASE("a profile that flattens beyond one sigma widens the error to the two-
     s.ec = f.ec;
     const FitResult r = fit_collapse(problem, s);
     REQUIRE_FALSE(r.hessian);
-    INFO("ec " << r.p.ec << " +- " << r.err.ec << ", one-sigma interval [" << r.interval_lo.ec << ", "
-               << r.interval_hi.ec << "]");
+    INFO("ec " << r.p.ec << " +- " << r.err.ec << ", one-sigma interval [" << r.interval_lo[0].ec << ", "
+               << r.interval_hi[0].ec << "], two-sigma [" << r.interval_lo[1].ec << ", " << r.interval_hi[1].ec << "]");
     CHECK(r.p.ec < 0.045); // the case still is the lopsided one
-    CHECK(r.interval_lo.ec <= r.p.ec);
-    CHECK(r.interval_hi.ec >= r.p.ec);
-    CHECK(r.err.ec >= (r.interval_hi.ec - r.interval_lo.ec) / 2);
-    CHECK(std::abs(r.p.ec - f.ec) <= 2 * r.err.ec); // within the two-sigma reach
+    CHECK(r.interval_lo[1].ec <= r.interval_lo[0].ec);
+    CHECK(r.interval_lo[0].ec <= r.p.ec);
+    CHECK(r.interval_hi[0].ec >= r.p.ec);
+    CHECK(r.interval_hi[1].ec >= r.interval_hi[0].ec);
+    CHECK(r.interval_hi[1].ec - r.p.ec > 2 * (r.interval_hi[0].ec - r.p.ec)); // the shelf
+    CHECK(r.err.ec >= (r.interval_hi[0].ec - r.interval_lo[0].ec) / 2);
+    CHECK(f.ec <= r.interval_hi[1].ec);                // the truth inside the two-sigma interval
+    CHECK(std::abs(r.p.ec - f.ec) <= 2 * r.err.ec); // and within two errors
 }
