@@ -1,5 +1,6 @@
 # make fss: the lengths and the exponents against the cell edge L / D_max, one point
-# per system size, with their errors (an unconstrained exponent: no bar).
+# per system size, with their errors (an unconstrained exponent: no bar, ringed by an
+# open circle).
 set multiplot layout 2, 2 title title font ',11'
 stats dir.'/cell_over_Dmax.dat' u 1 nooutput
 set logscale x
@@ -17,12 +18,19 @@ plot d.'Lsat_over_Dmax.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#
 unset logscale y
 set ylabel 'ρ'
 plot d.'rho_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ρ_v', \
-     d.'rho_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ρ_s'
+     d.'rho_v.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#b2182b' notitle, \
+     d.'rho_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ρ_s', \
+     d.'rho_s.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#2166ac' notitle
 set ylabel 'ν'
+set label 1 'ringed: unconstrained' at graph 0.98, graph 0.06 right font ',9'
 plot d.'nu_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ν_v', \
-     d.'nu_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ν_s'
+     d.'nu_v.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#b2182b' notitle, \
+     d.'nu_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ν_s', \
+     d.'nu_s.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#2166ac' notitle
+unset label 1
 set ylabel 'strain'
 plot d.'eps_cv.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ε_{cv}', \
      d.'eps_peak.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ε_{peak}', \
-     d.'eps_cs.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 9 lc rgb '#4d9221' t 'ε_{cs}'
+     d.'eps_cs.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 9 lc rgb '#4d9221' t 'ε_{cs}', \
+     d.'eps_cs.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#4d9221' notitle
 unset multiplot
