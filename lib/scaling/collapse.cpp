@@ -600,10 +600,9 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
     std::vector<double> err(dim);
     for (int k = 0; k < 2; ++k) fit.interval_lo[k] = fit.interval_hi[k] = {0, 0, 0};
     auto set_interval = [&fit](int k, int d, double lo, double hi) {
-        double* l[3] = {&fit.interval_lo[k].rho, &fit.interval_lo[k].nu, &fit.interval_lo[k].ec};
-        double* h[3] = {&fit.interval_hi[k].rho, &fit.interval_hi[k].nu, &fit.interval_hi[k].ec};
-        *l[d] = lo;
-        *h[d] = hi;
+        constexpr double CollapseParams::*field[3] = {&CollapseParams::rho, &CollapseParams::nu, &CollapseParams::ec};
+        fit.interval_lo[k].*field[d] = lo;
+        fit.interval_hi[k].*field[d] = hi;
     };
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian) {
