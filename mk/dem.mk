@@ -13,5 +13,8 @@ bench-lammps: tools
 	@command -v lmp >/dev/null || { echo "bench-lammps: lmp not found: run 'make deps-bench'" >&2; exit 1; }
 	bash bench/lammps.sh $(BIN) build/bench bench/results/lammps.txt 3
 
-# The engine's kernels need sqrt without errno handling to vectorise (results are unchanged).
-$(B)/lib/dem/%.o: CXXFLAGS_ALL += -fno-math-errno
+# The engine's kernels need sqrt without errno handling to vectorise, and without trapping
+# math to if-convert the pair kernel's selects where the vectors have no masks (AVX2, SSE2:
+# with trapping math GCC kept that loop scalar there, 1.5 times slower on an AVX2 EPYC).
+# Neither changes a result: no code reads errno or the floating-point exception flags.
+$(B)/lib/dem/%.o: CXXFLAGS_ALL += -fno-math-errno -fno-trapping-math
