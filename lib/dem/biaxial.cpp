@@ -9,6 +9,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include <omp.h>
+
 #include "core/error.hpp"
 #include "dem/prepare.hpp"
 #include "io/input.hpp"
@@ -427,6 +429,7 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
                          << duration_text(frac > 0 ? secs * (1 - frac) / frac : 0) << "  tau "
                          << (sys.obs.syy - st.sigma3) / st.sigma3 << "  epsv " << e + eps2() << "  "
                          << static_cast<double>(sys.step - step_begin) / secs << " steps/s";
+                    if (omp_get_max_threads() > 1) line << "  threads " << sys.threads_last_step();
                     progress(line.str());
                 }
             }

@@ -348,6 +348,8 @@ void System::momentum(double& px, double& py) const
     }
 }
 
+int System::threads_last_step() const { return size() >= parallel_threshold ? m_nt : 1; }
+
 void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
 {
     m_g[i].inv_m = inv_m;

@@ -170,6 +170,8 @@ public:
     std::int64_t rebuilds() const { return m_rebuilds; }
     /// The thread governor's record (steps on one thread, on all).
     const ThreadGovernor& thread_governor() const { return m_gov; }
+    /// Threads the last step ran on (1 below the size where the engine runs serially).
+    int threads_last_step() const;
 
     /// Per-grain net force of the last evaluation (internal order).
     const std::vector<double>& force_x() const { refresh_net_forces(); return m_fx; }

@@ -1,6 +1,7 @@
 #include "dem/threads.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace gran::dem {
 
@@ -21,7 +22,22 @@ namespace {
 // All threads must beat one by this factor to be chosen: the probes are short and the
 // machine noisy, and on an idle machine all threads win by far more.
 constexpr double margin = 0.9;
+// A one-thread probe that waited for a core this share of its time found every core taken.
+// Idle machine: 0-2 % (kernel threads); beside two busy processes on two cores: about 1/3.
+constexpr double busy_wait_share = 0.1;
 } // namespace
+
+double ThreadGovernor::runqueue_wait_seconds()
+{
+    // "run_ns wait_ns timeslices": the kernel's sched_info, exact to the nanosecond, where a
+    // timing of a few steps would see a busy machine only through the scheduler's slices.
+    std::FILE* f = std::fopen("/proc/thread-self/schedstat", "r");
+    if (!f) return -1;
+    unsigned long long run = 0, wait = 0;
+    const bool ok = std::fscanf(f, "%llu %llu", &run, &wait) == 2;
+    std::fclose(f);
+    return ok ? 1e-9 * static_cast<double>(wait) : -1;
+}
 
 void ThreadGovernor::choose(int threads)
 {
@@ -42,7 +58,16 @@ void ThreadGovernor::record(double seconds)
     switch (m_phase) {
     case Phase::probe_one:
         if (m_count > m_settle) m_time_one += seconds;
+        if (m_count == m_settle) m_wait_start = m_wait_clock ? m_wait_clock() : -1;
         if (m_count == m_probe) {
+            // Every core taken (this thread waited for one): more threads would wait as well,
+            // and their probe alone costs tens of ms of scheduling delays. One thread wins.
+            const double waited = m_wait_start >= 0 ? m_wait_clock() - m_wait_start : -1;
+            if (waited > busy_wait_share * m_time_one) {
+                ++m_busy_probes;
+                choose(1);
+                break;
+            }
             m_phase = Phase::probe_max;
             m_count = 0;
             m_time_max = m_time_max_all = 0;

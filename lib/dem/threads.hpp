@@ -5,6 +5,7 @@
 // partner makes every step pay a scheduling delay, and one thread is faster.
 #pragma once
 #include <cstdint>
+#include <functional>
 
 namespace gran::dem {
 
@@ -16,14 +17,27 @@ namespace gran::dem {
 /// win one by chance), and while they run each window of probe - settle steps must stay
 /// faster than the one-thread probe, or the governor probes again at once. Each time one
 /// thread wins the stretch doubles (up to max_period), so the probes become rare while
-/// the machine stays busy.
+/// the machine stays busy. A one-thread probe during which the calling thread waited for
+/// a core more than a tenth of the time (every core is taken) is won by one thread
+/// without probing all: more threads there only wait too (see runqueue_wait_seconds).
 /// Pure bookkeeping: the caller times the steps.
 class ThreadGovernor {
 public:
+    /// The calling thread's total time spent waiting for a core, in seconds, or a
+    /// negative value when the system does not say.
+    using WaitClock = std::function<double()>;
+
     /// probe: steps per probe, the first `settle` of each not counted (threads waking up);
-    /// period: steps run with the winner before probing again.
-    explicit ThreadGovernor(int probe = 48, int settle = 4, int period = 2000, int max_period = 64000)
-        : m_probe(probe), m_settle(settle), m_base_period(period), m_max_period(max_period), m_period(period) {}
+    /// period: steps run with the winner before probing again; wait_clock: see WaitClock
+    /// (the default reads the kernel's scheduler statistics; tests give their own).
+    explicit ThreadGovernor(int probe = 48, int settle = 4, int period = 2000, int max_period = 64000,
+                            WaitClock wait_clock = runqueue_wait_seconds)
+        : m_probe(probe), m_settle(settle), m_base_period(period), m_max_period(max_period), m_period(period),
+          m_wait_clock(std::move(wait_clock)) {}
+
+    /// Linux: the calling thread's run-queue delay (/proc/thread-self/schedstat, second
+    /// field); -1 where that file does not exist.
+    static double runqueue_wait_seconds();
 
     /// The most threads to use (>= 1); a change restarts the measurement.
     void set_max(int t);
@@ -39,6 +53,8 @@ public:
     std::int64_t steps_multi() const { return m_multi; }
     /// Steps of the current stretch between probes.
     int period() const { return m_period; }
+    /// One-thread probes that found every core taken (all threads then not probed).
+    std::int64_t busy_probes() const { return m_busy_probes; }
 
 private:
     enum class Phase { probe_one, probe_max, run };
@@ -48,7 +64,9 @@ private:
     Phase m_phase = Phase::probe_one;
     int m_count = 0, m_wins = 0;
     double m_time_one = 0, m_time_max = 0, m_time_max_all = 0;
-    std::int64_t m_single = 0, m_multi = 0;
+    std::int64_t m_single = 0, m_multi = 0, m_busy_probes = 0;
+    WaitClock m_wait_clock;
+    double m_wait_start = -1; ///< the wait clock when the one-thread probe's counted steps began
 };
 
 } // namespace gran::dem

@@ -136,3 +136,48 @@ TEST_CASE("after one slow window of all threads, one won probe brings them back"
     CHECK(g.threads() == 2);
     CHECK(g.period() == 1000);
 }
+
+TEST_CASE("a one-thread probe that waited for a core is won by one thread without probing all", "[dem][threads]")
+{
+    // A fake run-queue clock: the probing thread waits `wait` seconds per step.
+    double clock = 0, wait = 0;
+    ThreadGovernor g(10, 2, 100, 400, [&] { return clock; });
+    auto step = [&](double t_one, double t_all) {
+        clock += wait;
+        g.record(g.threads() == 1 ? t_one : t_all);
+    };
+    g.set_max(2);
+    wait = 0.2; // a fifth of each 1-second step spent waiting: every core is taken
+    for (int k = 0; k < 10; ++k) step(1.0, 0.5);
+    CHECK(g.threads() == 1); // no all-threads probe, although all threads would win it
+    CHECK(g.steps_multi() == 0);
+    CHECK(g.busy_probes() == 1);
+    CHECK(g.period() == 200); // a win of one thread: the stretch doubles
+    for (int k = 0; k < 200; ++k) step(1.0, 0.5);
+    CHECK(g.steps_multi() == 0);
+    // The machine frees up (waits of 1 % are noise): all threads are probed and win twice.
+    wait = 0.01;
+    for (int k = 0; k < 40; ++k) step(1.0, 0.5);
+    CHECK(g.threads() == 2);
+    CHECK(g.busy_probes() == 1);
+    CHECK(g.steps_multi() == 20);
+}
+
+TEST_CASE("without scheduler statistics the governor decides from step times alone", "[dem][threads]")
+{
+    ThreadGovernor g(10, 2, 100, 400, [] { return -1.0; });
+    g.set_max(2);
+    feed(g, 40, 1.0, 0.5);
+    CHECK(g.threads() == 2);
+    CHECK(g.busy_probes() == 0);
+}
+
+TEST_CASE("the run-queue clock reads this thread's scheduler statistics", "[dem][threads]")
+{
+    const double w = ThreadGovernor::runqueue_wait_seconds();
+    if (w < 0) SUCCEED("no /proc/thread-self/schedstat here");
+    else {
+        CHECK(w < 3600); // seconds, not nanoseconds
+        CHECK(ThreadGovernor::runqueue_wait_seconds() >= w); // a running total
+    }
+}
