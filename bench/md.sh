@@ -57,13 +57,21 @@ measure() { # beside-label
         sample=$(sample_for "$n")
         s=${steps[$n]}
         until=$(awk -v s="$s" 'BEGIN { printf "%.12g", (s - 0.5) * 8.5e-9 }')
+        # The repeats alternate one and two threads, so that a change of the machine's
+        # load during the measurement falls on both (beside busy processes a run's share
+        # of the cores varies by 30 % from one run to the next).
+        declare -A base=() runs=()
+        for r in $(seq "$reps"); do
+            for t in 1 2; do
+                args=(--curve /dev/null --strain-per-step 8.5e-9 --threads "$t" -q)
+                base[$t]+="$(timed "$bin/gran-biaxial" "$sample" --until 0 "${args[@]}")"$'\n'
+                runs[$t]+="$(timed "$bin/gran-biaxial" "$sample" --until "$until" "${args[@]}")"$'\n'
+            done
+        done
         for t in 1 2; do
-            args=(--curve /dev/null --strain-per-step 8.5e-9 --threads "$t" -q)
-            base=$(for r in $(seq "$reps"); do timed "$bin/gran-biaxial" "$sample" --until 0 "${args[@]}"; done)
-            runs=$(for r in $(seq "$reps"); do timed "$bin/gran-biaxial" "$sample" --until "$until" "${args[@]}"; done)
-            bw=$(awk '{ print $1 }' <<<"$base" | median) bc_=$(awk '{ print $2 }' <<<"$base" | median)
-            wall=$(awk -v b="$bw" '{ print $1 - b }' <<<"$runs" | median)
-            cpu=$(awk -v b="$bc_" '{ print $2 - b }' <<<"$runs" | median)
+            bw=$(awk 'NF { print $1 }' <<<"${base[$t]}" | median) bc_=$(awk 'NF { print $2 }' <<<"${base[$t]}" | median)
+            wall=$(awk -v b="$bw" 'NF { print $1 - b }' <<<"${runs[$t]}" | median)
+            cpu=$(awk -v b="$bc_" 'NF { print $2 - b }' <<<"${runs[$t]}" | median)
             rate=$(awk -v n="$n" -v s="$s" -v w="$wall" 'BEGIN { printf "%.4g", n * s / w }')
             crate=$(awk -v n="$n" -v s="$s" -v w="$cpu" 'BEGIN { printf "%.4g", n * s / w }')
             printf "%s %s %s %s %.4g %s %.4g %s\n" "$n" "$t" "$1" "$s" "$wall" "$rate" "$cpu" "$crate" | tee -a "$tmp" >&2

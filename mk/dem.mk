@@ -1,7 +1,7 @@
 # DEM engine: benchmark (not a test). Samples are prepared once into build/bench.
 .PHONY: bench-md
 bench-md: tools $(B)/bench/stability
-	bash bench/md.sh $(BIN) $(B)/bench/stability build/bench bench/results/md.txt 3
+	bash bench/md.sh $(BIN) $(B)/bench/stability build/bench bench/results/md.txt 5
 bench: bench-md
 
 # gran-biaxial against LAMMPS on the same packing (issue 12). Not part of `make bench`

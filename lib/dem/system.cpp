@@ -25,6 +25,9 @@ constexpr int lanes = 8; // partial sums per pair block (fixed: part of the summ
 // Below this many grains the threads cost more than they bring (and spin-waiting threads
 // on a busy machine cost a lot): run serially. Results are the same either way.
 constexpr std::size_t parallel_threshold = 2048;
+// The thread governor's probes: about 40 ms of one-thread steps, at most 48 steps (N = 10 000:
+// 48 steps of 0.3 ms; N = 200 000: 8 steps of 18 ms, where 48 would be almost a second).
+constexpr double probe_seconds = 0.04;
 
 template <class T> void permute(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& tmp)
 {
@@ -1017,6 +1020,7 @@ void System::advance()
     const bool govern = adaptive_threads && max_threads > 1 && size() >= parallel_threshold;
     if (govern) {
         m_gov.set_max(max_threads);
+        m_gov.set_probe_time(probe_seconds);
         const int nt = m_gov.threads();
         // A one-thread probe right after steps on more threads: end OpenMP's worker threads
         // first. Left alone, an idle worker spins for about 5 ms (GOMP's default spin count)

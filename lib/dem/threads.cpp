@@ -1,6 +1,7 @@
 #include "dem/threads.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace gran::dem {
@@ -15,6 +16,7 @@ void ThreadGovernor::set_max(int t)
     m_period = m_base_period;
     m_phase = Phase::probe_one;
     m_count = 0;
+    m_len = m_probe;
     m_time_one = m_time_max = m_time_max_all = 0;
 }
 
@@ -59,7 +61,13 @@ void ThreadGovernor::record(double seconds)
     case Phase::probe_one:
         if (m_count > m_settle) m_time_one += seconds;
         if (m_count == m_settle) m_wait_start = m_wait_clock ? m_wait_clock() : -1;
-        if (m_count == m_probe) {
+        if (m_count == m_settle + 2 && m_probe_time > 0) {
+            // The probe's length from its first two counted steps (both phases use it).
+            const double per_step = m_time_one / 2;
+            const double want = per_step > 0 ? std::ceil(m_probe_time / per_step) : m_probe;
+            m_len = m_settle + static_cast<int>(std::clamp(want, 4.0, std::max(4.0, static_cast<double>(m_probe - m_settle))));
+        }
+        if (m_count == m_len) {
             // Every core taken (this thread waited for one): more threads would wait as well,
             // and their probe alone costs tens of ms of scheduling delays. One thread wins.
             const double waited = m_wait_start >= 0 ? m_wait_clock() - m_wait_start : -1;
@@ -80,7 +88,7 @@ void ThreadGovernor::record(double seconds)
         // busy processes the first step waits for the woken worker to get a core (21-49 ms
         // against a 13-47 ms probe at N = 10 000), on an idle machine a few ms at most.
         if (seconds > m_time_one || m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1);
-        else if (m_count == m_probe) {
+        else if (m_count == m_len) {
             if (m_time_max >= margin * m_time_one) choose(1);
             // A switch from one thread to all needs a second win in a row: beside busy
             // processes a 44-step probe is three or four scheduler slices, and all threads
@@ -98,7 +106,7 @@ void ThreadGovernor::record(double seconds)
             // Watchdog: all threads must stay faster than the one-thread probe, window by window
             // (the machine may get busy in the middle of a stretch).
             m_time_max += seconds;
-            if (m_count % (m_probe - m_settle) == 0) {
+            if (m_count % (m_len - m_settle) == 0) {
                 // Slower than one thread: probe again. All threads stay the choice, so one
                 // won probe brings them back (a rebuild or a short burst of another job
                 // fires this on an idle machine; a lost probe needs two wins again).

@@ -39,6 +39,12 @@ public:
     /// field); -1 where that file does not exist.
     static double runqueue_wait_seconds();
 
+    /// Probes as long as this many seconds of one-thread steps, within [settle + 4, probe]
+    /// steps (0, the default: always `probe` steps). With large systems a step takes
+    /// milliseconds, and four probes of 48 steps before the first switch would be seconds.
+    void set_probe_time(double seconds) { m_probe_time = seconds; }
+    /// Steps of the current probe.
+    int probe_steps() const { return m_len; }
     /// The most threads to use (>= 1); a change restarts the measurement.
     void set_max(int t);
     int max() const { return m_max; }
@@ -60,6 +66,8 @@ private:
     enum class Phase { probe_one, probe_max, run };
     void choose(int threads);
     int m_probe, m_settle, m_base_period, m_max_period, m_period;
+    int m_len = m_probe;        ///< steps of the current probe (see set_probe_time)
+    double m_probe_time = 0;
     int m_max = 1, m_choice = 1;
     Phase m_phase = Phase::probe_one;
     int m_count = 0, m_wins = 0;

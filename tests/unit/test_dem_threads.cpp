@@ -181,3 +181,25 @@ TEST_CASE("the run-queue clock reads this thread's scheduler statistics", "[dem]
         CHECK(ThreadGovernor::runqueue_wait_seconds() >= w); // a running total
     }
 }
+
+TEST_CASE("with a probe time, slow steps make short probes", "[dem][threads]")
+{
+    ThreadGovernor g(48, 4, 100, 400, [] { return -1.0; });
+    g.set_probe_time(0.04);
+    g.set_max(2);
+    // Steps of 20 ms on one thread: 2 steps would do, but a probe counts at least 4.
+    feed(g, 8, 0.02, 0.01);
+    CHECK(g.probe_steps() == 8);
+    CHECK(g.threads() == 2); // the all-threads probe began after 8 steps
+    feed(g, 8 + 8 + 8, 0.02, 0.01);
+    CHECK(g.threads() == 2); // won twice: running on all threads after 32 steps
+    CHECK(g.steps_multi() == 16);
+    CHECK(g.steps_single() == 16);
+    // Fast steps (0.1 ms): the probe stays at its 48 steps.
+    ThreadGovernor h(48, 4, 100, 400, [] { return -1.0; });
+    h.set_probe_time(0.04);
+    h.set_max(2);
+    feed(h, 47, 1e-4, 5e-5);
+    CHECK(h.threads() == 1);
+    CHECK(h.probe_steps() == 48);
+}
