@@ -65,7 +65,8 @@ void ThreadGovernor::record(double seconds)
             // The probe's length from its first two counted steps (both phases use it).
             const double per_step = m_time_one / 2;
             const double want = per_step > 0 ? std::ceil(m_probe_time / per_step) : m_probe;
-            m_len = m_settle + static_cast<int>(std::clamp(want, 4.0, std::max(4.0, static_cast<double>(m_probe - m_settle))));
+            const double most = std::max(4.0, static_cast<double>(m_probe - m_settle));
+            m_len = m_settle + static_cast<int>(std::clamp(want, 4.0, most));
         }
         if (m_count == m_len) {
             // Every core taken (this thread waited for one): more threads would wait as well,
