@@ -218,9 +218,11 @@ TEST_CASE("with adaptive threads the results are those of one thread whatever th
     System fixed1 = run(1, false), adaptive2 = run(2, true);
     omp_set_num_threads(saved);
     set_adaptive_threads(true);
-    // the governor probed one thread (48 steps), then two, before choosing
-    CHECK(adaptive2.thread_governor().steps_single() >= 48);
-    CHECK(adaptive2.thread_governor().steps_multi() >= 1);
+    // the governor probed one thread (48 steps), then two, before choosing; or, when the
+    // machine is busy (make -j2 test), found every core taken and stayed on one
+    const ThreadGovernor& gov = adaptive2.thread_governor();
+    CHECK(gov.steps_single() >= 48);
+    CHECK((gov.steps_multi() >= 1 || gov.busy_probes() >= 1));
     CHECK(same_state(fixed1, adaptive2));
 }
 
