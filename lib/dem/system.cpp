@@ -28,10 +28,6 @@ constexpr std::size_t parallel_threshold = 2048;
 // The thread governor's probes: about 40 ms of one-thread steps, at most 48 steps (N = 10 000:
 // 48 steps of 0.3 ms; N = 200 000: 8 steps of 18 ms, where 48 would be almost a second).
 constexpr double probe_seconds = 0.04;
-#ifndef PF_AHEAD
-#define PF_AHEAD 64
-#endif
-constexpr std::size_t prefetch_ahead = PF_AHEAD;
 
 template <class T> void permute(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& tmp)
 {
@@ -762,14 +758,6 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                                acc_fn[lanes] = {}, acc_nc[lanes] = {}, acc_ns[lanes] = {}, acc_ov[lanes] = {};
             for (std::size_t g = k0; g < k1; g += lanes) {
                 const int m = static_cast<int>(std::min<std::size_t>(lanes, k1 - g));
-                if (g + prefetch_ahead + lanes <= np) // PREFETCH EXPERIMENT
-                    for (int l = 0; l < lanes; ++l) {
-                        const std::size_t k = g + prefetch_ahead + l;
-                        __builtin_prefetch(&G[PJ[k]], 0, 3);
-                        __builtin_prefetch(&IX[SJ[k]], 1, 3);
-                        __builtin_prefetch(&IY[SJ[k]], 1, 3);
-                        __builtin_prefetch(&IT[SJ[k]], 1, 3);
-                    }
                 alignas(64) double gdx[lanes], gdy[lanes], gdvx[lanes], gdvy[lanes], gai[lanes], gaj[lanes],
                     gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
 #if GRAN_SHUFFLE_AVX512
