@@ -351,6 +351,13 @@ void System::momentum(double& px, double& py) const
     }
 }
 
+ThreadGovernor System::engine_governor()
+{
+    ThreadGovernor g;
+    g.set_probe_time(probe_seconds);
+    return g;
+}
+
 int System::threads_last_step() const { return size() >= parallel_threshold ? m_nt : 1; }
 
 void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
@@ -1020,7 +1027,6 @@ void System::advance()
     const bool govern = adaptive_threads && max_threads > 1 && size() >= parallel_threshold;
     if (govern) {
         m_gov.set_max(max_threads);
-        m_gov.set_probe_time(probe_seconds);
         const int nt = m_gov.threads();
         // A one-thread probe right after steps on more threads: end OpenMP's worker threads
         // first. Left alone, an idle worker spins for about 5 ms (GOMP's default spin count)

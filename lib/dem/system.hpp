@@ -230,7 +230,9 @@ private:
     std::vector<double> m_incx, m_incy, m_inct; ///< per slot: force on the grain, tangential force
     double m_amax = 0, m_amin = 0;
     std::vector<double> m_block;                ///< per-block partial sums (fixed block size)
-    ThreadGovernor m_gov;
+    /// The engine's governor: probes of about 40 ms (see probe_seconds in system.cpp).
+    static ThreadGovernor engine_governor();
+    ThreadGovernor m_gov = engine_governor();
     int m_nt = 1;                               ///< threads of the parallel loops in this step
 };
 

@@ -2,6 +2,8 @@
 // the step times it is given, cuts a losing probe short and probes less on a busy machine.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include "dem/threads.hpp"
 
 using namespace gran::dem;
@@ -174,11 +176,23 @@ TEST_CASE("without scheduler statistics the governor decides from step times alo
 
 TEST_CASE("the run-queue clock reads this thread's scheduler statistics", "[dem][threads]")
 {
+    // Read independently: the second field of /proc/thread-self/schedstat, in nanoseconds.
+    auto read_wait_ns = [](double& ns) {
+        std::ifstream f("/proc/thread-self/schedstat");
+        double run = 0;
+        return static_cast<bool>(f >> run >> ns);
+    };
+    double before = 0, after = 0;
+    const bool present = read_wait_ns(before);
     const double w = ThreadGovernor::runqueue_wait_seconds();
-    if (w < 0) SUCCEED("no /proc/thread-self/schedstat here");
-    else {
-        CHECK(w < 3600); // seconds, not nanoseconds
-        CHECK(ThreadGovernor::runqueue_wait_seconds() >= w); // a running total
+    if (!present) {
+        CHECK(w == -1.0); // no statistics: the governor is told so, and times steps alone
+    } else {
+        REQUIRE(read_wait_ns(after));
+        // seconds, between the two direct readings (a running total of this thread's waits)
+        CHECK(w >= 1e-9 * before);
+        CHECK(w <= 1e-9 * after);
+        CHECK(ThreadGovernor::runqueue_wait_seconds() >= w);
     }
 }
 
