@@ -786,6 +786,37 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     std::memcpy(geta, ETA + g, sizeof(v8d));
                 } else
 #endif
+#if GRAN_SHUFFLE_AVX && !GRAN_SHUFFLE_AVX512
+                if (m == lanes) {
+                    // Each field of 4 grains built in a register from scalar loads (no
+                    // round trip through the stack, whose scalar stores the vector loads
+                    // cannot forward from); the differences are the scalar gather's, bit for bit.
+                    for (int h = 0; h < lanes; h += 4) {
+                        const Grain *i0 = G + PI[g + h], *i1 = G + PI[g + h + 1], *i2 = G + PI[g + h + 2],
+                                    *i3 = G + PI[g + h + 3];
+                        const Grain *j0 = G + PJ[g + h], *j1 = G + PJ[g + h + 1], *j2 = G + PJ[g + h + 2],
+                                    *j3 = G + PJ[g + h + 3];
+#define GRAN_FIELD4(p, f) (v4d{p##0->f, p##1->f, p##2->f, p##3->f})
+                        const v4d dx4 = GRAN_FIELD4(j, sx) - GRAN_FIELD4(i, sx);
+                        const v4d dy4 = GRAN_FIELD4(j, sy) - GRAN_FIELD4(i, sy);
+                        const v4d dvx4 = GRAN_FIELD4(j, vx) - GRAN_FIELD4(i, vx);
+                        const v4d dvy4 = GRAN_FIELD4(j, vy) - GRAN_FIELD4(i, vy);
+                        const v4d ai4 = GRAN_FIELD4(i, a), aj4 = GRAN_FIELD4(j, a);
+                        const v4d wi4 = GRAN_FIELD4(i, w), wj4 = GRAN_FIELD4(j, w);
+#undef GRAN_FIELD4
+                        std::memcpy(gdx + h, &dx4, sizeof(v4d));
+                        std::memcpy(gdy + h, &dy4, sizeof(v4d));
+                        std::memcpy(gdvx + h, &dvx4, sizeof(v4d));
+                        std::memcpy(gdvy + h, &dvy4, sizeof(v4d));
+                        std::memcpy(gai + h, &ai4, sizeof(v4d));
+                        std::memcpy(gaj + h, &aj4, sizeof(v4d));
+                        std::memcpy(gwi + h, &wi4, sizeof(v4d));
+                        std::memcpy(gwj + h, &wj4, sizeof(v4d));
+                    }
+                    std::memcpy(gft, FT + g, sizeof gft);
+                    std::memcpy(geta, ETA + g, sizeof geta);
+                } else
+#endif
                 {
                     for (int l = 0; l < m; ++l) {
                         const std::size_t k = g + l;
