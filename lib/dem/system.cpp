@@ -869,16 +869,23 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     const double ov = q.delta - lim * (gai[l] < gaj[l] ? gai[l] : gaj[l]);
                     acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
                 }
+                // The contiguous stores as vectors, then the scattered slot stores (forces on j negated as vectors).
+                alignas(64) double nfx[lanes], nfy[lanes];
+                for (int l = 0; l < lanes; ++l) nfx[l] = -ofx[l], nfy[l] = -ofy[l];
+                if (m == lanes) {
+                    std::memcpy(FT + g, oft, sizeof oft);
+                    for (int l = 0; l < lanes; ++l) FLAG[g + l] = static_cast<std::uint8_t>(ofl[l]);
+                } else {
+                    for (int l = 0; l < m; ++l) FT[g + l] = oft[l], FLAG[g + l] = static_cast<std::uint8_t>(ofl[l]);
+                }
                 for (int l = 0; l < m; ++l) {
                     const std::size_t k = g + l;
-                    FT[k] = oft[l];
-                    FLAG[k] = static_cast<std::uint8_t>(ofl[l]);
                     const std::int32_t si = SI[k], sj = SJ[k];
                     IX[si] = ofx[l];
                     IY[si] = ofy[l];
                     IT[si] = oft[l];
-                    IX[sj] = -ofx[l];
-                    IY[sj] = -ofy[l];
+                    IX[sj] = nfx[l];
+                    IY[sj] = nfy[l];
                     IT[sj] = oft[l];
                 }
             }
