@@ -110,5 +110,15 @@ int main(int argc, char** argv)
         run.run(out, [&](const std::string& s) { tool.progress_line(s); }, gran::stop_flag());
         tool.progress_done();
         run.write_curve(curve);
+        if (threads > 1) { // what the thread governor chose (dem/threads.hpp): the results do not depend on it
+            const auto& gov = run.sys.thread_governor();
+            if (run.sys.size() < gran::dem::parallel_min_grains)
+                tool.message("every step on one thread: below " + std::to_string(gran::dem::parallel_min_grains) +
+                             " grains the engine runs serially");
+            else
+                tool.message(std::to_string(gov.steps_multi()) + " steps on " + std::to_string(threads) +
+                             " threads, " + std::to_string(gov.steps_single()) + " on one (" +
+                             std::to_string(gov.busy_probes()) + " probes found every core taken)");
+        }
     });
 }

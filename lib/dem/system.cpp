@@ -22,9 +22,9 @@ constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
 constexpr int nvals = 10;
 constexpr int lanes = 8; // partial sums per pair block (fixed: part of the summation order)
-// Below this many grains the threads cost more than they bring (and spin-waiting threads
+// Below parallel_min_grains the threads cost more than they bring (and spin-waiting threads
 // on a busy machine cost a lot): run serially. Results are the same either way.
-constexpr std::size_t parallel_threshold = 2048;
+constexpr std::size_t parallel_threshold = parallel_min_grains;
 // The thread governor's probes: about 40 ms of one-thread steps, at most 48 steps (N = 10 000:
 // 48 steps of 0.3 ms; N = 200 000: 8 steps of 18 ms, where 48 would be almost a second).
 constexpr double probe_seconds = 0.04;

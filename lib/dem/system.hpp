@@ -16,6 +16,10 @@
 
 namespace gran::dem {
 
+/// Below this many grains the engine runs serially, whatever --threads says (threads
+/// would only cost; the results are the same either way).
+inline constexpr std::size_t parallel_min_grains = 2048;
+
 /// Number of OpenMP threads used by the engine (results do not depend on it); t >= 1.
 void set_threads(int t);
 /// On (the default): each System runs its steps on one thread or on all, whichever its
