@@ -757,9 +757,9 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
         for (long b = 0; b < static_cast<long>(nbp); ++b) {
             const std::size_t k0 = b * pair_block, k1 = std::min(np, k0 + pair_block);
             // Groups of `lanes` pairs: their grain data is gathered into short arrays (whole records
-            // transposed in registers with AVX-512, else scalar loads; hardware gathers are slow),
-            // then a branch-free body runs as vectors. Each
-            // lane keeps its own partial sums, so the order of every addition is fixed by the
+            // transposed in registers with AVX-512, built in registers from scalar loads with AVX,
+            // else scalar loads; hardware gathers are slow), then a branch-free body runs as
+            // vectors. Each lane keeps its own partial sums, so the order of every addition is fixed by the
             // source: the same result for any vector width and any thread count.
             alignas(64) double acc_xx[lanes] = {}, acc_yy[lanes] = {}, acc_xy[lanes] = {}, acc_el[lanes] = {},
                                acc_fn[lanes] = {}, acc_nc[lanes] = {}, acc_ns[lanes] = {}, acc_ov[lanes] = {};
