@@ -117,8 +117,9 @@ int main(int argc, char** argv)
                              " grains the engine runs serially");
             else
                 tool.message(std::to_string(gov.steps_multi()) + " steps on " + std::to_string(threads) +
-                             " threads, " + std::to_string(gov.steps_single()) + " on one (" +
-                             std::to_string(gov.busy_probes()) + " probes found every core taken)");
+                             " threads, " + std::to_string(gov.steps_single()) +
+                             " on one (probes that found every core taken: " + std::to_string(gov.busy_probes()) +
+                             ")");
         }
     });
 }

@@ -759,8 +759,8 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
             // Groups of `lanes` pairs: their grain data is gathered into short arrays (whole records
             // transposed in registers with AVX-512, built in registers from scalar loads with AVX,
             // else scalar loads; hardware gathers are slow), then a branch-free body runs as
-            // vectors. Each lane keeps its own partial sums, so the order of every addition is fixed by the
-            // source: the same result for any vector width and any thread count.
+            // vectors. Each lane keeps its own partial sums, so the order of every addition is
+            // fixed by the source: the same result for any vector width and any thread count.
             alignas(64) double acc_xx[lanes] = {}, acc_yy[lanes] = {}, acc_xy[lanes] = {}, acc_el[lanes] = {},
                                acc_fn[lanes] = {}, acc_nc[lanes] = {}, acc_ns[lanes] = {}, acc_ov[lanes] = {};
             for (std::size_t g = k0; g < k1; g += lanes) {
@@ -869,7 +869,8 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     const double ov = q.delta - lim * (gai[l] < gaj[l] ? gai[l] : gaj[l]);
                     acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
                 }
-                // The contiguous stores as vectors, then the scattered slot stores (forces on j negated as vectors).
+                // The contiguous stores as vectors, then the scattered slot stores (the forces on j
+                // negated as vectors first).
                 alignas(64) double nfx[lanes], nfy[lanes];
                 for (int l = 0; l < lanes; ++l) nfx[l] = -ofx[l], nfy[l] = -ofy[l];
                 if (m == lanes) {
