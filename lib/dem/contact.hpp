@@ -25,7 +25,11 @@ inline PairGeometry pair_geometry(double dx, double dy, double R)
 {
     const double r2 = dx * dx + dy * dy;
     const double c = r2 < R * R ? 1.0 : 0.0;
-    const double r = std::sqrt(c > 0 ? r2 : R * R + 1.0); // apart: any finite r, never 0
+    // No select on the argument: GCC turned sqrt(c ? r2 : b) into two square roots and two
+    // divisions per vector, blended afterwards. Apart, r >= R > 0 is finite and not 0, and
+    // only sets the length of an n that multiplies zero forces (whose signs are those of dx
+    // and dy, as before); coincident centres give r = 0 and a normal that is not finite.
+    const double r = std::sqrt(r2);
     const double inv_r = 1.0 / r;
     return {c, dx * inv_r, dy * inv_r, c > 0 ? R - r : 0.0};
 }
