@@ -15,8 +15,9 @@ struct LawParams {
 };
 
 /// Geometry of a pair from the branch vector l = r_j - r_i (minimum image) and
-/// R = a_i + a_j: c = 1 when touching (|l| < R) else 0, the unit normal n from i
-/// to j and the overlap delta = R - |l| (0 when apart; then n is arbitrary but finite).
+/// R = a_i + a_j: c = 1 when touching (|l| < R) else 0, the unit normal n = l / |l| from i
+/// to j (also when apart, where it multiplies zero forces) and the overlap delta = R - |l|
+/// (0 when apart).
 struct PairGeometry {
     double c, nx, ny, delta;
 };

@@ -123,6 +123,8 @@ TEST_CASE("pair geometry: the overlap and the unit normal from i to j", "[dem][l
     CHECK(apart.c == 0);
     CHECK(apart.delta == 0);
     CHECK(std::isfinite(apart.nx + apart.ny));
+    CHECK(apart.nx == Approx(0.6).epsilon(1e-15)); // |l| = 1: n = l / |l| also when apart
+    CHECK(apart.ny == Approx(0.8).epsilon(1e-15));
     // coincident centres have no normal: not finite, which the driver reports as an instability
     const PairGeometry same = pair_geometry(0, 0, 1);
     CHECK(same.c == 1);
