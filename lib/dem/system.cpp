@@ -22,9 +22,6 @@ constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
 constexpr int nvals = 10;
 constexpr int lanes = 8; // partial sums per pair block (fixed: part of the summation order)
-// Below parallel_min_grains the threads cost more than they bring (and spin-waiting threads
-// on a busy machine cost a lot): run serially. Results are the same either way.
-constexpr std::size_t parallel_threshold = parallel_min_grains;
 // The thread governor's probes: about 40 ms of one-thread steps, at most 48 steps (N = 10 000:
 // 48 steps of 0.3 ms; N = 200 000: 8 steps of 18 ms, where 48 would be almost a second).
 constexpr double probe_seconds = 0.04;
@@ -358,7 +355,7 @@ ThreadGovernor System::engine_governor()
     return g;
 }
 
-int System::threads_last_step() const { return size() >= parallel_threshold ? m_nt : 1; }
+int System::threads_last_step() const { return size() >= parallel_min_grains ? m_nt : 1; }
 
 void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
 {
@@ -539,7 +536,7 @@ void System::rebuild()
         }
     };
     const long nl = static_cast<long>(n);
-    const bool par = n >= parallel_threshold;
+    const bool par = n >= parallel_min_grains;
 #pragma omp parallel for schedule(static) num_threads(m_nt) if (par)
     for (long i = 0; i < nl; ++i) {
         std::int32_t c = 0;
@@ -748,7 +745,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     const double* ETA = m_peta.data();
     const double *MM = m_mass.data(), *MI = m_inertia.data();
 
-#pragma omp parallel num_threads(m_nt) if (n >= parallel_threshold)
+#pragma omp parallel num_threads(m_nt) if (n >= parallel_min_grains)
     {
         // Built inside the region: a struct shared from outside is read through a pointer
         // the vectoriser cannot prove loop-invariant, and the pair loop would stay scalar.
@@ -1063,7 +1060,7 @@ void System::advance()
     // Threads: all that were asked for, or (adaptive) whichever of one and all is faster
     // right now, measured by the governor. The results do not depend on it.
     const int max_threads = omp_get_max_threads();
-    const bool govern = adaptive_threads && max_threads > 1 && size() >= parallel_threshold;
+    const bool govern = adaptive_threads && max_threads > 1 && size() >= parallel_min_grains;
     if (govern) {
         m_gov.set_max(max_threads);
         const int nt = m_gov.threads();
@@ -1119,7 +1116,7 @@ template <class Integ> void System::step_with(Integ& integ)
     Grain* G = m_g.data();
     const double *BX = m_bsx.data(), *BY = m_bsy.data();
     const long nchunks = (nl + chunk - 1) / chunk;
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) num_threads(m_nt) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) num_threads(m_nt) if (n >= parallel_min_grains)
     for (long b = 0; b < nchunks; ++b) {
         // A chunk in structure-of-arrays form (see GrainChunk): the predictor vectorises.
         const std::size_t c0 = static_cast<std::size_t>(b) * chunk;

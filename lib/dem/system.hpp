@@ -16,8 +16,9 @@
 
 namespace gran::dem {
 
-/// Below this many grains the engine runs serially, whatever --threads says (threads
-/// would only cost; the results are the same either way).
+/// Below this many grains the engine runs serially, whatever --threads says: the threads
+/// cost more than they bring (and spin-waiting threads on a busy machine cost a lot). The
+/// results are the same either way.
 inline constexpr std::size_t parallel_min_grains = 2048;
 
 /// Number of OpenMP threads used by the engine (results do not depend on it); t >= 1.
