@@ -60,7 +60,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(B)/%.o)
 UNIT := $(B)/unit_tests
 ARCHIVE := $(B)/libgran.a
 
-.PHONY: all tools deps check-deps test unit golden golden-update bad meta interop test-slow clean
+.PHONY: all tools deps check-deps test unit golden golden-update bad meta interop test-slow clean docs docs-check
 all: tools
 tools: $(TOOLS)
 
@@ -114,7 +114,7 @@ export ASAN_OPTIONS := exitcode=99:detect_leaks=0
 export UBSAN_OPTIONS := exitcode=98:print_stacktrace=1:halt_on_error=1
 
 TEST_THREADS ?= 2
-test: unit golden bad meta interop pipe-test
+test: unit golden bad meta interop pipe-test docs-check
 unit: $(UNIT)
 	OMP_NUM_THREADS=$(TEST_THREADS) $(UNIT) --order decl
 test-slow: $(UNIT)
@@ -129,6 +129,13 @@ meta: tools
 interop: tools
 	@bash scripts/deps.sh --test
 	bash tests/interop_ase.sh $(BIN)
+# docs/results.md and the README's generated blocks, made from the committed results;
+# docs-check tests the generator and fails when a committed document is stale.
+docs:
+	bash scripts/results-doc.sh --write
+docs-check:
+	bash scripts/results-doc.test.sh
+	bash scripts/results-doc.sh --check
 # Regenerate the expected outputs of every golden case, then show what changed.
 golden-update: tools
 	bash tests/run_cases.sh --update $(BIN) tests/golden
