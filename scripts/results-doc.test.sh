@@ -91,7 +91,11 @@ EOF
 printf '# Planted\n\nSee `make -j2 figures`.\n\n<!-- begin generated: gallery (scripts/results-doc.sh) -->\n<!-- end generated: gallery -->\n' > "$r/README.md"
 
 # 1. Rendering.
-bash "$r/scripts/results-doc.sh" --root "$r" > "$t/out.md"
+bash "$r/scripts/results-doc.sh" --root "$r" > "$t/out.md" 2> "$t/warn"
+grep -q "headline 'engine, one thread, N = 202500 over N = 10000': no such row in bench/results/md.txt" "$t/warn" &&
+    ok "a missing headline row is named on standard error" || no "a missing headline row is named on standard error: $(cat "$t/warn")"
+# quiet: the planted md.txt lacks that row on purpose; any other message is shown
+w() { "$@" 2> "$t/w" || { cat "$t/w" >&2; return 1; }; grep -v "no such row in bench/results/md.txt" "$t/w" >&2 || true; }
 has "| 0.002865 ± 0.000015 |" "an error kind: value ± err, to the error's second significant digit"
 has "| 18.25 ± 0.54 | fit |" "a fit error: value ± err, its kind beside it"
 has "rejected (S/dof = 113.4)" "a rejected fit names S/dof"
@@ -118,19 +122,19 @@ has "| engine, one thread, N = 202500 over N = 10000 | not measured |" "a missin
 hasnt "$r" "no absolute path of the machine in the document"
 
 # 2. The check: passes on a fresh write, fails on a stale document or README.
-bash "$r/scripts/results-doc.sh" --root "$r" --write
+w bash "$r/scripts/results-doc.sh" --root "$r" --write
 grep -q "ε_cv = 0.003000 ± 0.000060" "$r/README.md" && ok "the README's captions are filled from the quick summary" ||
     no "the README's captions are filled from the quick summary"
 if bash "$r/scripts/results-doc.sh" --root "$r" --check 2> "$t/err"; then ok "check passes after --write"; else no "check passes after --write: $(cat "$t/err")"; fi
 sed -i 's/^eps_cv 0.00286506/eps_cv 0.00296506/' "$r/figures/paper/summary.txt"
 if bash "$r/scripts/results-doc.sh" --root "$r" --check 2> "$t/err"; then no "check fails when a summary changed"; else
     grep -q "docs/results.md differs" "$t/err" && ok "check fails when a summary changed" || no "check's message: $(cat "$t/err")"; fi
-bash "$r/scripts/results-doc.sh" --root "$r" --write
+w bash "$r/scripts/results-doc.sh" --root "$r" --write
 sed -i 's/^eps_cv 0.0030 /eps_cv 0.0031 /' "$r/figures/quick/summary.txt"
-bash "$r/scripts/results-doc.sh" --root "$r" > "$r/docs/results.md"  # the document made, the README not
+w bash "$r/scripts/results-doc.sh" --root "$r" > "$r/docs/results.md"  # the document made, the README not
 if bash "$r/scripts/results-doc.sh" --root "$r" --check 2> "$t/err"; then no "check fails on stale README captions"; else
     grep -q "README.md's generated blocks differ" "$t/err" && ok "check fails on stale README captions" || no "check's message: $(cat "$t/err")"; fi
-bash "$r/scripts/results-doc.sh" --root "$r" --write
+w bash "$r/scripts/results-doc.sh" --root "$r" --write
 
 # 3. The README's hand-written numbers.
 lint() { # LINE expect(pass|fail) NAME
