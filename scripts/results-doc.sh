@@ -79,7 +79,8 @@ when this file differs from what the committed results give. -->
 
 Every table here is made from the committed result files named above it, by
 `scripts/results-doc.sh` (`make docs`). What the keys and the scales are:
-[figures.md](figures.md); how the collapse and its errors work: [scaling.md](scaling.md).
+[figures.md](figures.md); what they show, read: [study.md](study.md); how the collapse and
+its errors work: [scaling.md](scaling.md).
 
 How a number is shown, by the `kind` column of `summary.txt`:
 
