@@ -2,203 +2,103 @@
 # Make does the scheduling: every sample, curve and strain window is its own
 # target, so `make -j` runs the ensemble in parallel and a second run does nothing.
 #
-#   make figures                  quick scale (default SCALE=quick)
-#   make -j2 figures SCALE=paper  the study: 50 x 10 000 grains + one 45 000-grain sample
-#   make figures LAUNCH='srun -n1 -c1'   wrap every expensive job in a launcher
+#   make figures                        the quick study (studies/quick.mk; SCALE=quick)
+#   make -j2 figures SCALE=paper        studies/paper.mk: 50 x 10 000 grains + one of 45 000
+#   make figures STUDY=path/mine.mk     a study of one's own: $(OUT_ROOT)/mine, $(FIG_ROOT)/mine
+#   make figures LAUNCH='srun -n1 -c1'  wrap every expensive job in a launcher
+#
+# A study is a data file (studies/*.mk): KEY := value lines, every physical and
+# analysis choice by name (studies/paper.mk documents each key), a variant a file
+# that includes its base and overrides keys. These rules read only those keys.
 #
 # Pass 1: each sample is prepared and loaded to P_EPS, writing its curve and
 # keeping checkpoints. The ensemble's mean curve gives eps_cv and eps_peak, and
-# the stages are placed relative to them (one small file per stage holding its
-# eps1, rewritten only when the value changes). Pass 2: each window resumes from
-# the latest checkpoint below its stage (exact resume) and keeps only the triangle
-# table of the pair's displacement gradients; the rest is cheap table work.
+# the stages are placed relative to them; the shear collapse fits eps_cs, a stage
+# too. Stages are values make computes while it runs: they are written to a small
+# makefile ($(P_O)/stages.mk, stages-cs.mk) that make remakes and then re-reads by
+# itself (GNU make restarts after remaking an included makefile), so one `make`
+# converges: the stages a make moves are recomputed by the same make. Pass 2: each
+# window resumes from the latest checkpoint below its stage (exact resume) and keeps
+# only the triangle table of the pair's displacement gradients; the rest is cheap
+# table work.
 
 SCALE ?= quick
 LAUNCH ?=
-# A variant scale changes one choice of a base scale: BASE_PARAM_VALUE, for example
-# sys_inertial_2e-4 (make sweep, make systematics, make fss name them; see below).
-P_SCALE_WORDS := $(subst _, ,$(SCALE))
-P_BASE := $(firstword $(P_SCALE_WORDS))
-P_VPARAM := $(word 2,$(P_SCALE_WORDS))
-P_VVALUE := $(word 3,$(P_SCALE_WORDS))
-# OUT_ROOT, FIG_ROOT: where every scale's output and shipped figures go (the tests
-# move them to a temporary folder; PIPE_OUT and PIPE_FIG name one scale's alone).
+# OUT_ROOT, FIG_ROOT: where every study's output and shipped figures go (the tests
+# move them to a temporary folder; PIPE_OUT and PIPE_FIG name one study's alone).
 OUT_ROOT ?= out
 FIG_ROOT ?= figures
-PIPE_OUT ?= $(OUT_ROOT)/$(SCALE)
-PIPE_FIG ?= $(if $(P_VPARAM),$(OUT_ROOT)/$(SCALE)/figures,$(FIG_ROOT)/$(SCALE))
-
-# Scale parameters. Everything that changes results is set here per scale, and
-# the scale names the output folders; make a new scale rather than overriding one.
-#   P_NSAMP P_N P_SEED0  ensemble: samples s01.. of N grains, seed P_SEED0 + k
-#   P_I                  inertial number of the biaxial runs
-#   P_EPS                pass 1 runs (curves, checkpoints) stop at this eps1
-#   P_CURVE_EVERY        curve output interval in eps1 (also the binning of the mean)
-#   P_SMOOTH             half width (eps1) of the running mean used to find maxima
-#   P_CKPT_EVERY         kept-checkpoint interval: a window runs at most this far extra
-#   P_DIV_DELTAS         divergence stages eps1 = eps_cv (1 - D)
-#   P_SHEAR_DELTAS       shear stages eps1 = eps_peak (1 - D)
-#   P_SMALL_W P_BIG_W    the small window and the large one (fig2, band width)
-#   P_FIG7_WINDOWS       windows of the window-size study at eps_cs
-#   P_BIG_N P_BIG_SEED   the large sample of fig2 and fig7 (P_BIG_N empty: use s01)
-#   P_MAP_LEVEL          coarse-graining level of the ensemble maps (fig4, fig6; the
-#                        band width is measured one level finer)
-#   P_BIG_MAP_LEVEL      level of the large sample's maps (fig2)
-#   P_FIG3_EPS P_FIG3_W  fig3's window on the shipped 2 500-grain sample
-#   P_THREADS            threads per DEM job (make -j runs jobs side by side)
-#   P_BOOT P_BOOT_MIN    bootstrap replicates over samples for the errors of eps_cv,
-#                        eps_peak and the exponents, used from P_BOOT_MIN samples on
-#   P_RATTLERS           the rattler choice of every triangle table (gran-grad --rattlers:
-#                        keep, drop-triangles, drop-grains) and P_RATTLER_MIN its
-#                        --rattler-min-contacts; both recorded in $(P_O)/rattlers.txt, on
-#                        which every triangle table depends, so choices never mix
-#   P_NSHUFFLES          shuffles per window of the null test (gran-cg --shuffles)
-#   P_KEEP_UNTIL P_KEEP_EVERY  pass 1 keeps checkpoints every P_KEEP_EVERY up to eps1 =
-#                        P_KEEP_UNTIL (where the stages lie), then every P_CKPT_EVERY:
-#                        a window then re-runs at most P_KEEP_EVERY of strain
-#   P_INTEGRATOR P_DT    integrator and time-step factor of the biaxial runs
-#                        (empty: gran-biaxial's defaults)
-#   P_PREP               extra gran-prepare options
-#   P_SAMPLE_DIR         where the prepared samples go (scales may share them)
-ifneq ($(filter $(P_BASE),paper paper1 sys),)
-P_I := 5e-5
-P_EPS := 0.015
-P_CURVE_EVERY := 5e-5
-P_SMOOTH := 1e-3
-P_CKPT_EVERY := 1e-3
-P_KEEP_UNTIL := 0.011
-P_KEEP_EVERY := 2.5e-4
-P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
-P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
-# Velocity Verlet at c = 0.3: 2.5 times less CPU than Gear at c = 0.1 for shifts
-# within those of an equally accurate twin run (bench/results/accuracy-exponents.txt).
-P_INTEGRATOR := verlet
-P_DT := 0.3
-# FIRE preparation: 10 times cheaper than damped dynamics (bench/results/prepare.txt);
-# its packings are slightly looser (docs/dem.md), which the study states.
-P_PREP := --method fire
-P_N := 10000
-P_MAP_LEVEL := 5
-P_THREADS := 1
-# The study leaves out the triangles that touch a rattler: with them, their cage
-# motion swamps the correlations (bench/results/systematics.txt: on 16 x 10 000 the
-# null ratios rise from 1.30 and 1.07 to 1.68 and 1.32, both ways of dropping them
-# agree, and nu_v becomes determined). sys keeps the method's choice as the
-# systematics baseline.
-ifneq ($(P_BASE),sys)
-P_RATTLERS := drop-triangles
+# make sweep, fss and systematics read their base study (pipelines/studies.mk).
+STUDY_BASE ?= sys
+P_STUDY_GOALS := sweep fss systematics
+ifneq ($(filter $(P_STUDY_GOALS),$(MAKECMDGOALS)),)
+STUDY := $(if $(filter %.mk,$(STUDY_BASE)),$(STUDY_BASE),studies/$(STUDY_BASE).mk)
 endif
-ifeq ($(P_BASE),paper)
-P_NSAMP := 50
-P_BIG_N := 45000
-P_BIG_MAP_LEVEL := 6
-else ifeq ($(P_BASE),sys)
-# sys: the paper's physics on 16 samples, the base of make systematics, sweep, fss
-# (pipelines/studies.mk); its own figures stay under out/.
-P_NSAMP := 16
-P_BIG_MAP_LEVEL := 5
-PIPE_FIG := $(OUT_ROOT)/$(SCALE)/figures
+STUDY ?= studies/$(SCALE).mk
+P_NAME := $(basename $(notdir $(STUDY)))
+
+# A path with white space would be split by the recipes (and `rm -rf` would remove the
+# part before the space): refused when the makefile is read, naming the variable.
+P_PATH_VARS := OUT_ROOT FIG_ROOT PIPE_OUT PIPE_FIG STUDY BIN STUDY_BASE SYS_TABLE
+$(foreach v,$(P_PATH_VARS),$(if $(word 2,$($v)),\
+    $(error $v='$($v)': white space in a path is not supported (use a path without blanks))))
+
+# The keys of a study (studies/paper.mk says what each one is). Every key must be set
+# (an empty value: the tool's default), and a P_ name that is not a key is refused.
+P_KEYS := P_NSAMP P_N P_SEED0 P_BIG_N P_BIG_SEED P_PREP_METHOD P_D_MAX P_KN_LEVEL \
+    P_I P_MU P_DAMPING P_INTEGRATOR P_DT P_EPS P_CURVE_EVERY P_CKPT_EVERY P_KEEP_UNTIL P_KEEP_EVERY \
+    P_THREADS P_SMOOTH P_DIV_DELTAS P_SHEAR_DELTAS P_SMALL_W P_BIG_W P_FIG7_WINDOWS P_FIG3_EPS P_FIG3_W \
+    P_MAP_LEVEL P_BIG_MAP_LEVEL P_RATTLERS P_RATTLER_MIN P_NSHUFFLES P_SHUFFLE_SEED P_BOOT P_BOOT_MIN \
+    P_SAMPLE_DIR P_RUN_DIR P_FIG_UNDER
+P_VARS_BEFORE := $(filter P_%,$(.VARIABLES))
+ifeq ($(wildcard $(STUDY)),)
+ifneq ($(filter fig% figures summary pipe-% sweep fss systematics acc-samples,$(MAKECMDGOALS)),)
+$(error STUDY=$(STUDY): no such study file (the shipped ones: $(notdir $(wildcard studies/*.mk))))
+endif
 else
-# paper1: one paper-scale sample through both passes (timing the study on a machine).
-P_NSAMP := 1
-P_BIG_MAP_LEVEL := 5
+include $(STUDY)
+P_UNKNOWN_KEYS := $(filter-out $(P_KEYS) $(P_VARS_BEFORE) P_VARS_BEFORE,$(filter P_%,$(.VARIABLES)))
+$(if $(P_UNKNOWN_KEYS),$(error $(STUDY): unknown key(s) $(P_UNKNOWN_KEYS) (the keys: studies/paper.mk)))
+P_MISSING_KEYS := $(strip $(foreach k,$(P_KEYS),$(if $(filter undefined,$(origin $k)),$k)))
+$(if $(P_MISSING_KEYS),$(error $(STUDY): key(s) not set: $(P_MISSING_KEYS) (an empty value is the tool's default)))
+# A value is the words after ':=' (a comment's leading blanks are not part of it).
+$(foreach k,$(P_KEYS),$(eval $k := $(strip $($k))))
 endif
-else ifeq ($(P_BASE),tiny)
-# The end-to-end test (pipelines/test.mk): seconds, not physics.
-P_NSAMP := 2
-P_N := 300
-P_I := 4e-4
-P_EPS := 0.02
-P_CURVE_EVERY := 5e-4
-P_SMOOTH := 1e-3
-P_CKPT_EVERY := 4e-3
-P_KEEP_UNTIL := 0.01
-P_KEEP_EVERY := 1e-3
-P_DIV_DELTAS := 0.8 0.5 0.2
-P_SHEAR_DELTAS := 0.8 0.5 0.3 0.15 0
-P_FIG7_WINDOWS := 5e-6 1e-4 2.4e-3
-P_MAP_LEVEL := 3
-P_BIG_MAP_LEVEL := 3
-P_FIG3_EPS := 2e-3
-P_THREADS := 1
-else ifeq ($(P_BASE),quick)
-P_NSAMP := 5
-P_N := 1000
-P_I := 1e-4
-P_EPS := 0.02
-P_CURVE_EVERY := 1e-4
-P_SMOOTH := 2e-3
-P_CKPT_EVERY := 2e-3
-P_DIV_DELTAS := 0.8 0.6 0.4 0.3 0.2 0.1
-P_SHEAR_DELTAS := 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
-P_MAP_LEVEL := 4
-P_BIG_MAP_LEVEL := 4
-P_THREADS := 1
-P_INTEGRATOR := verlet
-P_DT := 0.3
-# As the paper scale: the triangles touching a rattler left out.
-P_RATTLERS := drop-triangles
-else ifneq ($(filter acc-%,$(P_BASE)),)
-# The exponent accuracy benchmark (make bench-accuracy-exponents): SCALE=acc-INTEGRATOR-C
-# runs the paper's physics on 16 samples of 2 500 grains (shared by every setting)
-# with that integrator and time-step factor; its figures stay under out/.
-P_NSAMP := 16
-P_N := 2500
-P_I := 5e-5
-P_EPS := 0.013
-P_CURVE_EVERY := 5e-5
-P_SMOOTH := 1e-3
-P_CKPT_EVERY := 1e-3
-P_KEEP_UNTIL := 0.011
-P_KEEP_EVERY := 2.5e-4
-P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05
-P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0
-P_MAP_LEVEL := 4
-P_BIG_MAP_LEVEL := 4
-P_THREADS := 1
-P_INTEGRATOR := $(word 2,$(subst -, ,$(P_BASE)))
-P_DT := $(word 3,$(subst -, ,$(P_BASE)))
-P_SAMPLE_DIR := out/acc-samples
-P_PREP := --method md
-PIPE_FIG := out/$(SCALE)/figures
-else ifneq ($(filter fig% figures pipe-%,$(MAKECMDGOALS)),)
-$(error SCALE must be quick, paper, paper1, sys, tiny or acc-INTEGRATOR-C, or BASE_PARAM_VALUE (got '$(SCALE)'))
-endif
-P_RUN := $(PIPE_OUT)/run
-P_DEM_EXTRA :=
-P_PREP_EXTRA :=
-include pipelines/variants.inc
-ifeq ($(P_NSAMP),1)
-ifneq ($(filter fig5 fig6 fig7 figures,$(MAKECMDGOALS)),)
-$(error SCALE=$(SCALE) has a single sample: the collapse fits behind fig5, fig6, fig7 need an ensemble; make pipe-windows fig1 fig2 fig3 fig4 fig-null)
-endif
-endif
-P_SEED0 ?= 1000
-P_BIG_SEED ?= 4500
-P_SMALL_W ?= 5e-6
-P_BIG_W ?= 2.4e-3
-P_FIG7_WINDOWS ?= 5e-6 1.7e-5 5.7e-5 2e-4 6.8e-4 2.4e-3
-P_FIG3_EPS ?= 5e-3
-P_FIG3_W ?= 1e-3
-P_SHUFFLE_SEED ?= 77
-P_BOOT ?= 200
-P_BOOT_MIN ?= 5
-P_NSHUFFLES ?= 8
-P_RATTLERS ?= keep
-P_RATTLER_MIN ?= 2
 ifneq ($(filter-out keep drop-triangles drop-grains,$(P_RATTLERS)),)
-$(error P_RATTLERS must be keep, drop-triangles or drop-grains (got '$(P_RATTLERS)'))
+$(error $(STUDY): P_RATTLERS must be keep, drop-triangles or drop-grains (got '$(P_RATTLERS)'))
 endif
-P_FIG3_SAMPLE := data_samples/pipe/fig3-2500.gran
+ifneq ($(filter-out figures out,$(P_FIG_UNDER)),)
+$(error $(STUDY): P_FIG_UNDER must be figures or out (got '$(P_FIG_UNDER)'))
+endif
+ifeq ($(P_NSAMP),1)
+ifneq ($(filter fig5 fig6 fig7 figures summary,$(MAKECMDGOALS)),)
+$(error $(STUDY) has a single sample: the collapse fits behind fig5, fig6, fig7 need an ensemble; make pipe-windows fig1 fig2 fig3 fig4 fig-null)
+endif
+endif
 
+PIPE_OUT ?= $(OUT_ROOT)/$(P_NAME)
+PIPE_FIG ?= $(if $(filter out,$(P_FIG_UNDER)),$(OUT_ROOT)/$(P_NAME)/figures,$(FIG_ROOT)/$(P_NAME))
 P_O := $(PIPE_OUT)
 P_F := $(PIPE_FIG)
+# The samples and pass-1 runs: the study's own, or those of another study it shares
+# (P_SAMPLE_DIR, P_RUN_DIR: folders under OUT_ROOT; the variants of make sweep share their base's).
+P_SAMPLE_KEY := $(or $(P_SAMPLE_DIR),$(P_NAME)/samples)
+P_RUN_KEY := $(or $(P_RUN_DIR),$(P_NAME)/run)
+P_SAMPLE_DIR := $(if $(P_SAMPLE_DIR),$(OUT_ROOT)/$(P_SAMPLE_DIR),$(P_O)/samples)
+P_RUN := $(if $(P_RUN_DIR),$(OUT_ROOT)/$(P_RUN_DIR),$(P_O)/run)
+P_FIG3_SAMPLE := data_samples/pipe/fig3-2500.gran
 P_SAMPLES := $(shell seq -f 's%02g' 1 $(P_NSAMP))
 P_MAP_SAMPLE := s01
 P_BIG := $(if $(P_BIG_N),big,s01)
 P_FIG7_SAMPLES := $(if $(P_BIG_N),big,$(P_SAMPLES))
-P_SAMPLE_DIR ?= $(P_O)/samples
-P_DEM := --inertial $(P_I) $(if $(P_INTEGRATOR),--integrator $(P_INTEGRATOR)) $(if $(P_DT),--dt-factor $(P_DT)) $(P_DEM_EXTRA)
+# The options of the tools, from the keys (an empty key: the tool's default).
+P_PREP_OPTS := $(if $(P_PREP_METHOD),--method $(P_PREP_METHOD)) $(if $(P_D_MAX),--d-max $(P_D_MAX)) \
+    $(if $(P_KN_LEVEL),--kn-level $(P_KN_LEVEL))
+P_DEM := --inertial $(P_I) $(if $(P_INTEGRATOR),--integrator $(P_INTEGRATOR)) $(if $(P_DT),--dt-factor $(P_DT)) \
+    $(if $(P_MU),--mu $(P_MU)) $(if $(P_KN_LEVEL),--kn-level $(P_KN_LEVEL)) $(if $(P_DAMPING),--damping-mode $(P_DAMPING))
+
+# -n, -q and -t: make only looks (remakes no makefile while reading, see the stages).
+P_DRY := $(strip $(foreach f,n q t,$(findstring $f,$(firstword -$(MAKEFLAGS)))))
 
 # Tools: order-only prerequisites, so relinking a tool does not re-run an ensemble.
 P_T = $(foreach t,$1,$(BIN)/gran-$t)
@@ -228,43 +128,86 @@ P_CURVES := $(P_SAMPLES:%=$(P_RUN)/%/curve.txt)
 define p_sample
 $(P_SAMPLE_DIR)/$1.gran: | $(call P_T,prepare)
 	@mkdir -p $$(@D)
-	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3 $(P_PREP) $(P_PREP_EXTRA) -o $$@ -q
+	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3 $(strip $(P_PREP_OPTS)) -o $$@ -q
 $(P_SAMPLE_DIR)/$1.info: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,convert)
 	$(BIN)/gran-convert --info $$< -o $$@
 $(P_RUN)/$1/curve.txt: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,biaxial)
 	@mkdir -p $(P_RUN)/$1
 	$$(LAUNCH) bash pipelines/pass1.sh $(BIN) $$< $(P_RUN)/$1 $(P_EPS) $(P_CURVE_EVERY) $(P_CKPT_EVERY) \
-	    "$(P_KEEP_UNTIL)" "$(P_KEEP_EVERY)" $(P_THREADS) $(P_DEM)
+	    "$(P_KEEP_UNTIL)" "$(P_KEEP_EVERY)" $(P_THREADS) $(strip $(P_DEM))
 endef
 $(foreach s,$(P_SAMPLES),$(eval $(call p_sample,$s,$(P_N),$(shell echo $$(( $(P_SEED0) + 10#$(s:s%=%) ))))))
 $(if $(P_BIG_N),$(eval $(call p_sample,big,$(P_BIG_N),$(P_BIG_SEED))))
 
 # The ensemble's mean curve and its maxima (eps_cv, eps_peak, with errors over
-# samples: the bootstrap from P_BOOT_MIN samples on), then the stages.
+# samples: the bootstrap from P_BOOT_MIN samples on).
 $(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt &: $(call p_deps,$(P_CURVES)) | $(call P_T,curve)
 	@mkdir -p $(@D)
 	$(BIN)/gran-curve --bin $(P_CURVE_EVERY) --smooth $(P_SMOOTH) --bootstrap $(P_BOOT) --min-bootstrap $(P_BOOT_MIN) \
 	    --mean $(P_O)/curves/mean.txt -o $(P_O)/curves/peaks.txt $(P_IN)
-P_STAGES_SH = bash pipelines/stages.sh $(P_O)/stages $(P_O)/curves/peaks.txt "$(P_DIV_DELTAS)" "$(P_SHEAR_DELTAS)" $(P_BIG_W)
-$(P_O)/stages.stamp: $(call p_deps,$(P_O)/curves/peaks.txt) pipelines/stages.sh
-	$(P_STAGES_SH)
-	touch $@
-# A stage file changes only with its value; the stamp (order-only) keeps it current.
-$(P_STAGE_FILES): | $(P_O)/stages.stamp
-	$(P_STAGES_SH)
 $(P_O)/dmax.txt: $(call p_deps,$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.info))
 	awk '$$1 == "diameter_max" && $$2 > m { m = $$2 } END { print m }' $(P_IN) > $@.tmp && mv $@.tmp $@
 
+# --- stages: values computed by the run, re-read by make ------------------------
+# stages.mk holds the stages placed from eps_cv and eps_peak (pipelines/stages.sh),
+# stages-cs.mk the stage eps_cs fitted by the shear collapse (pipelines/stage_cs.sh),
+# one 'P_STAGE_NAME := eps1' line each. In a real run make includes them, remakes
+# them when their inputs changed and re-reads them (a restart), so every rule below
+# sees the current values. Each stage also is a file, $(P_O)/stages/NAME (its eps1),
+# on which its windows depend: make rewrites it only when its value changed, so the
+# windows of unchanged stages are not recomputed. Under -n, -q and -t make remakes no
+# makefile while reading: it reads the stage makefiles as they are, and the stage
+# makefiles are ordinary targets of the goals that need them.
+# Which goals need the stages, and which the fitted eps_cs too (the others, such as
+# the tools, a sample or a pass-1 run, never start pass 1 through them):
+P_CS_GOALS := figures summary fig6 fig7 pipe-fits $(P_STUDY_GOALS) $(P_F)/% $(P_O)/band.txt $(P_O)/fits/% \
+    $(P_O)/stages/cs
+P_STAGE_GOALS := $(P_CS_GOALS) fig1 fig2 fig4 fig5 fig-null pipe-windows \
+    $(foreach d,win cg null map mean nullratio div shear stages,$(P_O)/$d/%)
+P_GOAL_CS := $(filter $(P_CS_GOALS),$(MAKECMDGOALS))$(findstring /cs-w,$(MAKECMDGOALS))
+P_STAGES_MK := $(P_O)/stages.mk
+P_CS_MK := $(P_O)/stages-cs.mk
+$(P_STAGES_MK): $(call p_deps,$(P_O)/curves/peaks.txt) pipelines/stages.sh
+	bash pipelines/stages.sh $(P_O)/curves/peaks.txt "$(P_DIV_DELTAS)" "$(P_SHEAR_DELTAS)" $(P_BIG_W) > $@.tmp
+	mv $@.tmp $@
+$(P_CS_MK): $(call p_deps,$(P_O)/shear/collapse.txt) pipelines/stage_cs.sh
+	bash pipelines/stage_cs.sh $(P_O)/shear/collapse.txt > $@.tmp
+	mv $@.tmp $@
+ifeq ($(P_DRY),)
+ifneq ($(filter $(P_STAGE_GOALS),$(MAKECMDGOALS))$(P_GOAL_CS),)
+include $(P_STAGES_MK)
+# eps_cs needs windows at the stages, so it is made once those are known (the
+# restart after stages.mk): a fresh run restarts twice, and converges.
+ifneq ($(and $(P_GOAL_CS),$(P_STAGE_cv)),)
+include $(P_CS_MK)
+endif
+endif
+else
+$(foreach f,$(wildcard $(P_STAGES_MK) $(P_CS_MK)),$(eval $(file <$f)))
+endif
+# A stage file: rewritten when its value (known) differs from the file's; made from
+# the stage makefile when its value is not known yet (that makefile is then its
+# prerequisite).
+p_stage_mk = $(if $(filter cs,$1),$(P_CS_MK),$(P_STAGES_MK))
+define p_stage_file
+$(P_O)/stages/$1: $(if $(P_STAGE_$1),$(if $(filter-out $(P_STAGE_$1),$(if $(wildcard $(P_O)/stages/$1),$(file <$(P_O)/stages/$1),none)),pipe-force),$(call p_stage_mk,$1))
+	@mkdir -p $$(@D)
+	awk '$$$$1 == "P_STAGE_$1" { print $$$$3; f = 1 } END { exit !f }' $(call p_stage_mk,$1) > $$@.tmp && mv $$@.tmp $$@
+endef
+$(foreach s,$(P_STAGES) cs,$(eval $(call p_stage_file,$s)))
+
 # --- pass 2: windows ---------------------------------------------------------
-# The rattler choice: a file rewritten (here, when make reads this) only when the
-# choice changes, so changing it recomputes every triangle table and what follows.
-# Created for the first time with the default (keep 2), it gets an old time stamp:
-# tables made before the choice existed were made with keep.
+# The rattler choice: a file rewritten only when the choice changes (make compares
+# it with the study's when it reads this, and writes it in the run), so changing it
+# recomputes every triangle table and what follows. Created for the first time with
+# the default (keep 2), it gets an old time stamp: tables made before the choice
+# existed were made with keep.
 P_RATTLER_FILE := $(P_O)/rattlers.txt
 P_RATTLER_TEXT := $(P_RATTLERS) $(P_RATTLER_MIN)
-$(if $(wildcard $(P_O)),$(shell { echo '$(P_RATTLER_TEXT)' | cmp -s - $(P_RATTLER_FILE) 2>/dev/null; } || \
-    { [ ! -e $(P_RATTLER_FILE) ] && [ '$(P_RATTLER_TEXT)' = 'keep 2' ] && echo 'keep 2' > $(P_RATTLER_FILE) && touch -d @0 $(P_RATTLER_FILE); } || \
-    echo '$(P_RATTLER_TEXT)' > $(P_RATTLER_FILE)))
+P_RATTLER_NOW := $(if $(wildcard $(P_RATTLER_FILE)),$(file <$(P_RATTLER_FILE)))
+ifneq ($(P_RATTLER_NOW),$(P_RATTLER_TEXT))
+$(P_RATTLER_FILE): pipe-force
+endif
 $(P_RATTLER_FILE):
 	@mkdir -p $(@D)
 	echo '$(P_RATTLER_TEXT)' > $@
@@ -280,7 +223,7 @@ p_levels = $(if $(filter big,$1),$(P_BIG_LEVELS),$(P_LEVELS))
 # $(call p_window,SAMPLE,STAGE,W): the triangle table of one window, then its
 # coarse-grained table, its null-test table, and a map at level $4 (MAP-kK.txt).
 define p_window
-$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_RUN)/$1/curve.txt) $(P_RATTLER_FILE) | $(P_O)/stages.stamp $(call P_T,biaxial diff grad)
+$(P_O)/win/$1/$2-w$3.tri: $(call p_deps,$(P_O)/stages/$2 $(P_RUN)/$1/curve.txt) $(P_RATTLER_FILE) | $(call P_T,biaxial diff grad)
 	$$(LAUNCH) bash pipelines/window.sh $(BIN) $(P_SAMPLE_DIR)/$1.gran $(P_RUN)/$1/ckpt $(P_O)/stages/$2 $3 $$@ $(P_THREADS) \
 	    "$(P_GRAD_OPTS)" $(P_DEM)
 $(P_O)/cg/$1/$2-w$3.txt: $(call p_deps,$(P_O)/win/$1/$2-w$3.tri) | $(call P_T,cg)
@@ -370,12 +313,6 @@ $(P_O)/shear/collapse.txt $(P_O)/shear/collapsed.txt &: $(call p_deps,$(P_O)/she
 	$(LAUNCH) $(BIN)/gran-collapse $< --y shear --fit-ec $(call p_boot,$(P_O)/shear/samples.txt) \
 	    --max-eps $$(awk '$$1 == "max_eps" { print $$2 }' $(P_O)/shear/saturation.txt) \
 	    --collapsed $(P_O)/shear/collapsed.txt -q -o $(P_O)/shear/collapse.txt
-# eps_cs is a stage too (the shear map, the window-size study), set by the fit.
-$(P_O)/stages-cs.stamp: $(call p_deps,$(P_O)/shear/collapse.txt)
-	bash pipelines/stage_cs.sh $(P_O)/stages $<
-	touch $@
-$(P_O)/stages/cs: | $(P_O)/stages-cs.stamp
-	bash pipelines/stage_cs.sh $(P_O)/stages $(P_O)/shear/collapse.txt
 # The band of each sample's large-window shear map at eps_cs (gran-band: direction,
 # existence test, FWHM and the map's resolution), one block per map.
 $(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$(P_BIG_W)-k$(call p_band_level,$s).txt)) | $(call P_T,band)
@@ -390,6 +327,9 @@ $(foreach f,$(P_FIGS),$(eval $f: $(P_F)/$f.png $(P_F)/$f.pdf))
 figures: $(P_FIGS) $(P_F)/summary.txt
 # The numbers alone (what sweeps and the systematics compare): no figure drawn.
 summary: $(P_F)/summary.txt
+# The stage makefiles are current for every goal that uses them (make -q asks them too).
+$(filter-out fig3,$(P_FIGS)) figures summary pipe-windows pipe-fits: $(P_STAGES_MK)
+fig6 fig7 figures summary pipe-fits: $(P_CS_MK)
 
 P_FIG1_IN := $(P_O)/curves/mean.txt $(P_O)/curves/peaks.txt $(P_STAGE_FILES)
 $(P_F)/fig1.png $(P_F)/fig1.pdf &: $(call p_deps,$(P_FIG1_IN)) pipelines/fig1.gp pipelines/common.gp
@@ -401,14 +341,14 @@ $(P_F)/fig2.png $(P_F)/fig2.pdf &: $(call p_deps,$(P_FIG2_IN)) pipelines/fig2.gp
 
 # fig3: one window on the shipped 2 500-grain sample, straight from its start.
 $(P_O)/fig3/disp.txt: $(call p_deps,$(P_FIG3_SAMPLE)) | $(call P_T,biaxial diff)
-	@rm -rf $(P_O)/fig3/snap && mkdir -p $(P_O)/fig3/snap
+	@rm -rf '$(P_O)/fig3/snap' && mkdir -p '$(P_O)/fig3/snap'
 	echo $(P_FIG3_EPS) > $(P_O)/fig3/eps1
 	$(LAUNCH) $(BIN)/gran-biaxial $< --until $$(awk 'BEGIN { print $(P_FIG3_EPS) + 1.02 * $(P_FIG3_W) + 2e-5 }') \
 	    --curve $(P_O)/fig3/snap/curve.txt --curve-every 1 \
 	    --snap-at $(P_FIG3_EPS) --window $(P_FIG3_W) --snap-dir $(P_O)/fig3/snap --inertial $(P_I) -q
 	$(BIN)/gran-diff $(P_O)/fig3/snap/$$(awk '$$NF == "a" { print $$1 }' $(P_O)/fig3/snap/index.txt) \
 	    $(P_O)/fig3/snap/$$(awk '$$NF == "b" { print $$1 }' $(P_O)/fig3/snap/index.txt) -o $@
-	rm -rf $(P_O)/fig3/snap
+	rm -rf '$(P_O)/fig3/snap'
 $(P_O)/fig3/cg.txt: $(call p_deps,$(P_O)/fig3/disp.txt) $(P_RATTLER_FILE) | $(call P_T,grad cg)
 	$(BIN)/gran-grad $< $(P_GRAD_OPTS) -q | $(BIN)/gran-cg - -o $@
 $(P_F)/fig3.png $(P_F)/fig3.pdf &: $(call p_deps,$(P_O)/fig3/disp.txt $(P_O)/fig3/cg.txt) pipelines/fig3.gp pipelines/common.gp
@@ -467,27 +407,8 @@ $(foreach f,$(P_FITS),$(eval $(call p_fit,$f)))
 .PHONY: pipe-fits
 pipe-fits: $(P_FITS:%=$(P_O)/fits/%/summary.txt)
 
-# --- what a study asks of a scale (pipelines/studies.mk) --------------------------
-# pipe-value PARAM=...: this scale's own value of a variant parameter (the tools'
-# defaults where the scale sets none); pipe-cost: the estimated CPU time of what
-# its summary still needs, from the paper run's measured costs (README: prep
-# 12.8 CPU s, pass 1 31 s, windows 11 s per 10 000-grain sample at I = 5e-5, Verlet
-# c = 0.3), scaled with the grain count and the number of steps; pipe-check: nothing
-# (a variant's name is checked when make reads it).
-.PHONY: pipe-value pipe-cost pipe-check
-pipe-check: ;
-pipe-value:
-	@echo '$(strip $(if $(filter inertial,$(PARAM)),$(P_I),$(if $(filter window,$(PARAM)),$(P_SMALL_W),$(if $(filter rattlers,$(PARAM)),$(P_RATTLERS),$(if $(filter nsamp,$(PARAM)),$(P_NSAMP),$(if $(filter n,$(PARAM)),$(P_N),$(if $(filter integrator,$(PARAM)),$(or $(P_INTEGRATOR),gear)-$(or $(P_DT),0.1),$(if $(filter mu,$(PARAM)),1,$(if $(filter kn-level,$(PARAM)),1000,$(if $(filter d-max,$(PARAM)),3,$(if $(filter damping,$(PARAM)),per-pair,none)))))))))))'
-P_SUMMARY_WINS := $(sort $(foreach s,$(P_SAMPLES),$(addprefix $s/,$(P_DIV_WINS) $(P_SHEAR_WINS))) $(foreach s,$(P_FIG7_SAMPLES),$s/cs-w$(P_BIG_W)))
+
+# --- the cost of a study (lib/dem/plan: gran-biaxial --plan, gran-prepare --plan) ---
+.PHONY: pipe-cost
 pipe-cost:
-	@awk -v scale='$(SCALE)' -v n=$(P_N) -v i=$(P_I) -v eps=$(P_EPS) -v c='$(or $(P_DT),0.1)' -v integ='$(or $(P_INTEGRATOR),gear)' \
-	    -v prep='$(P_PREP)' -v nsamp=$(P_NSAMP) \
-	    -v ms=$(words $(filter-out $(wildcard $(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran)),$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran))) \
-	    -v mr=$(words $(filter-out $(wildcard $(P_CURVES)),$(P_CURVES))) \
-	    -v mw=$(words $(filter-out $(wildcard $(P_SUMMARY_WINS:%=$(P_O)/win/%.tri)),$(P_SUMMARY_WINS:%=$(P_O)/win/%.tri))) \
-	    -v nw=$(words $(P_SUMMARY_WINS)) 'BEGIN { \
-	    size = n / 1e4; steps = (5e-5 / i) * (0.3 / c) * (integ == "gear" ? 0.85 : 1); \
-	    p = ms * 12.8 * size * (prep ~ /fire/ ? 1 : 10); r = mr * 31 * size * steps * eps / 0.015; \
-	    w = (nw ? mw / nw : 0) * nsamp * 11 * size * steps; \
-	    printf "%s: estimated %.0f CPU min (preparation %.0f, pass 1 %.0f, windows %.0f; %d of %d samples, %d of %d runs, %d of %d windows to do)\n", \
-	        scale, (p + r + w) / 60, p / 60, r / 60, w / 60, ms, nsamp, mr, nsamp, mw, nw }'
+	@echo "pipe-cost: TODO"

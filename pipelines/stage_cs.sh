@@ -1,13 +1,10 @@
 #!/usr/bin/env bash
 # The stage eps_cs: the critical strain fitted by the shear collapse (gran-collapse's
-# "ec" row), written to DIR/cs only when its value changes.
-# usage: stage_cs.sh DIR COLLAPSE
+# "ec" row), printed as the makefile pipelines/figures.mk includes ($(P_O)/stages-cs.mk).
+# usage: stage_cs.sh COLLAPSE > stages-cs.mk
 set -euo pipefail
-dir=$1 collapse=$2
-mkdir -p "$dir"
+collapse=$1
 v=$(awk '$1 == "ec" { printf "%.6g\n", $2; found = 1 } END { exit !found }' "$collapse") ||
     { echo "stage_cs.sh: $collapse: no 'ec' row" >&2; exit 1; }
-[ -f "$dir/cs" ] && [ "$(cat "$dir/cs")" = "$v" ] && exit 0
-# make has already read the old time stamp in this run (see stages.sh): say so.
-[ -f "$dir/cs" ] && echo "stage_cs.sh: stage cs moved from $(cat "$dir/cs") to $v: run make again to recompute its windows (until make -q is quiet)" >&2
-echo "$v" > "$dir/cs.tmp.$$" && mv "$dir/cs.tmp.$$" "$dir/cs"
+echo "# The stage eps_cs of $collapse (pipelines/stage_cs.sh); made by make, re-read by it."
+echo "P_STAGE_cs := $v"

@@ -1,0 +1,52 @@
+# The quick study (make -j2 figures, the default SCALE): 5 samples of 1 000 grains, a few
+# CPU minutes. Output: $(OUT_ROOT)/quick; figures: $(FIG_ROOT)/quick. Keys: studies/paper.mk.
+
+# --- ensemble -------------------------------------------------------------------
+P_NSAMP := 5              # samples s01..sNN
+P_N := 1000               # grains per sample
+P_SEED0 := 1000           # sample k is prepared with seed P_SEED0 + k
+P_BIG_N :=                # no large sample: s01 plays its part in fig2 and fig7
+P_BIG_SEED := 4500        # (the large sample's seed, unused)
+
+# --- preparation (gran-prepare) ---------------------------------------------------
+P_PREP_METHOD :=          # md or fire (empty: gran-prepare's, md)
+P_D_MAX :=                # size ratio D_max / D_min (empty: gran-prepare's, 3)
+P_KN_LEVEL :=             # k_n / sigma3, preparation and loading (empty: the tools', 1000)
+
+# --- loading (gran-biaxial) -------------------------------------------------------
+P_I := 1e-4               # inertial number
+P_MU :=                   # friction coefficient (empty: gran-biaxial's, 1)
+P_DAMPING :=              # per-pair or rate (empty: gran-biaxial's, per-pair)
+P_INTEGRATOR := verlet    # gear or verlet (empty: gran-biaxial's, gear)
+P_DT := 0.3               # time-step factor c, dt = c sqrt(m_min / k_n)
+P_EPS := 0.02             # pass 1 loads each sample to this eps1
+P_CURVE_EVERY := 1e-4     # curve output interval in eps1 (also the binning of the mean curve)
+P_CKPT_EVERY := 2e-3      # kept-checkpoint interval
+P_KEEP_UNTIL :=           # (empty: no denser checkpoints below a strain)
+P_KEEP_EVERY :=           #
+P_THREADS := 1            # threads per DEM job
+
+# --- stages and windows -----------------------------------------------------------
+P_SMOOTH := 2e-3          # half width (eps1) of the running mean that finds the maxima
+P_DIV_DELTAS := 0.8 0.6 0.4 0.3 0.2 0.1            # divergence stages eps1 = eps_cv (1 - D)
+P_SHEAR_DELTAS := 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0   # shear stages eps1 = eps_peak (1 - D)
+P_SMALL_W := 5e-6         # the small strain window (every stage)
+P_BIG_W := 2.4e-3         # the large window (fig2's three windows, the band at eps_cs)
+P_FIG7_WINDOWS := 5e-6 1.7e-5 5.7e-5 2e-4 6.8e-4 2.4e-3  # the window-size study at eps_cs
+P_FIG3_EPS := 5e-3        # fig3's window on the shipped 2 500-grain sample: from eps1 =
+P_FIG3_W := 1e-3          #   P_FIG3_EPS, of width P_FIG3_W
+
+# --- analysis ---------------------------------------------------------------------
+P_MAP_LEVEL := 4          # coarse-graining level of the ensemble maps (band: one finer)
+P_BIG_MAP_LEVEL := 4      # level of fig2's maps
+P_RATTLERS := drop-triangles  # as the paper: the triangles touching a rattler left out
+P_RATTLER_MIN := 2        # gran-grad --rattler-min-contacts
+P_NSHUFFLES := 8          # shuffles per window of the null test
+P_SHUFFLE_SEED := 77      # their seed
+P_BOOT := 200             # bootstrap replicates over samples
+P_BOOT_MIN := 5           # used from this many samples on
+
+# --- where things go --------------------------------------------------------------
+P_SAMPLE_DIR :=           # prepared samples, under OUT_ROOT (empty: NAME/samples)
+P_RUN_DIR :=              # pass-1 runs, under OUT_ROOT (empty: NAME/run)
+P_FIG_UNDER := figures    # figures: FIG_ROOT/NAME (figures) or OUT_ROOT/NAME/figures (out)
