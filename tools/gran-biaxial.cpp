@@ -1,5 +1,6 @@
 // gran-biaxial: strain-controlled biaxial test of a prepared sample (DEM), with the
 // macroscopic curve, snapshot pairs and exact checkpoints.
+#include <iostream>
 #include <optional>
 
 #include "core/cli.hpp"
@@ -7,8 +8,10 @@
 #include "core/signals.hpp"
 #include "dem/biaxial.hpp"
 #include "dem/checkpoint.hpp"
+#include "dem/plan.hpp"
 #include "io/config.hpp"
 #include "io/input.hpp"
+#include "io/numbers.hpp"
 #include "core/paths.hpp"
 
 int main(int argc, char** argv)
@@ -24,6 +27,8 @@ int main(int argc, char** argv)
     std::optional<double> mu, zeta, kn, kt, dtf, sps, inertial, cell_mass, skin, gamma_n;
     double until = -1, curve_every = 1e-4, window = 5e-6, ckpt_every = 0;
     int threads = 1;
+    bool plan = false;
+    std::optional<double> plan_grains, plan_d_max, plan_rate;
     tool.option("until", until, "EPS1", "stop at the first step with eps1 >= EPS1 (required)", false);
     tool.output_file_option("curve", curve, "FILE", "write the curve table to FILE (required; - for standard output)");
     tool.option("curve-every", curve_every, "DEPS", "a curve row each time eps1 crosses a multiple of DEPS");
@@ -47,7 +52,13 @@ int main(int argc, char** argv)
     tool.option("kt-ratio", kt, "R", "k_t / k_n [1]");
     tool.option("cell-mass", cell_mass, "M", "mass of the lateral cell degree of freedom [total grain mass / sqrt(N)]");
     tool.option("skin", skin, "S", "Verlet skin of the neighbour list [0.1]");
+    tool.flag("plan", plan, "print the run's cost instead of running it: dt, strain per step, steps to --until and\n"
+              "estimated CPU seconds (lib/dem/plan; IN, or --plan-grains for a sample not prepared yet)");
+    tool.option("plan-grains", plan_grains, "N", "--plan without IN: N grains of diameters uniform in [1, --plan-d-max]");
+    tool.option("plan-d-max", plan_d_max, "D", "--plan without IN: the size ratio [3]");
+    tool.option("plan-rate", plan_rate, "R", "--plan: particle steps per CPU second [2.469e7: bench/results/md.txt]");
     tool.positional("in", input);
+    tool.example("gran-biaxial --plan --plan-grains 10000 --until 0.015 --inertial 5e-5 --integrator verlet");
     tool.example("gran-biaxial sample.gran --until 0.01 --curve curve.txt --snap-at 0.002,0.005 --window 5e-6 --snap-dir snaps");
     tool.example("gran-biaxial sample.gran --until 0.02 --curve curve.txt --checkpoint run.ckpt --checkpoint-every 0.001");
     tool.example("gran-biaxial --resume run.ckpt --until 0.02 --curve curve.txt");
@@ -56,7 +67,7 @@ int main(int argc, char** argv)
         // eps1 = 1 - L_y/L_y0 is a fraction (0.01 is 1 %); half the cell height is beyond any biaxial test.
         gran::cli::require(until <= 0.5, "--until " + gran::cli::format_number(until) +
                                              " is not a sane axial strain (at most 0.5; 0.01 is 1 %)");
-        gran::cli::require(!curve.empty(), "--curve FILE is required");
+        gran::cli::require(plan || !curve.empty(), "--curve FILE is required");
         gran::cli::require_positive("curve-every", curve_every);
         gran::cli::require_positive("window", window);
         gran::cli::require_non_negative("checkpoint-every", ckpt_every);
@@ -75,6 +86,20 @@ int main(int argc, char** argv)
         if (!damping_mode.empty()) ph.damping = gran::dem::damping_from_name(damping_mode);
         gran::cli::require(!gamma_n || damping_mode == "rate", "--gamma-n needs --damping-mode rate");
         gran::cli::require(!(gamma_n && zeta), "give --damping ZETA (the default rate) or --gamma-n, not both");
+        if (plan) { // the cost alone: nothing is run or written
+            gran::cli::require(resume.empty(), "--plan plans a fresh run (not --resume)");
+            gran::cli::require(plan_grains.has_value() != (input != "-"), "--plan needs IN or --plan-grains N (one of them)");
+            if (plan_grains) gran::cli::require_positive("plan-grains", *plan_grains);
+            if (plan_rate) gran::cli::require_positive("plan-rate", *plan_rate);
+            const auto g = plan_grains ? gran::dem::grain_sizes_uniform(static_cast<std::size_t>(*plan_grains), 1,
+                                                                          plan_d_max.value_or(3.0))
+                                       : gran::dem::grain_sizes(gran::io::read_configuration(input));
+            const auto p = gran::dem::plan_biaxial(g, ph, until, plan_rate.value_or(gran::dem::default_particle_steps_per_cpu_s));
+            std::cout << "grains " << g.n << "\ndt " << gran::io::to_text(p.dt) << "\nstrain_per_step "
+                      << gran::io::to_text(p.strain_per_step) << "\nsteps " << gran::io::to_text(p.steps)
+                      << "\ncpu_s " << gran::io::to_text(p.cpu_s) << "\n";
+            return;
+        }
         gran::dem::BiaxialOutputs out;
         out.until = until;
         out.curve_path = curve;

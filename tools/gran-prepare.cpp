@@ -1,8 +1,11 @@
 // gran-prepare: a dense, isotropic, periodic packing of frictionless disks at sigma3.
+#include <iostream>
 #include <sstream>
 
 #include "core/cli.hpp"
 #include "core/signals.hpp"
+#include "io/numbers.hpp"
+#include "dem/plan.hpp"
 #include "dem/prepare.hpp"
 #include "io/config.hpp"
 
@@ -25,6 +28,7 @@ int main(int argc, char** argv)
     std::string output;
     gran::dem::PrepareOptions o;
     double kn_level = 1000;
+    bool plan = false;
     tool.option("number,n", n, "N", "number of grains", false);
     tool.seed_option(o.seed);
     tool.output_option(output);
@@ -49,7 +53,10 @@ int main(int argc, char** argv)
     tool.option("max-steps", o.max_steps, "S", "md: give up (exit 1) after S steps");
     tool.option("skin", o.params.skin, "S", "Verlet skin of the neighbour list (length)");
     tool.threads_option(threads);
+    tool.flag("plan", plan, "print the estimated CPU seconds of this preparation instead of running it\n"
+              "(lib/dem/plan: n^1.5 from the method's measured 10 000-grain samples, bench/results/prepare.txt)");
     tool.example("gran-prepare -n 10000 --seed 7 -o sample.gran");
+    tool.example("gran-prepare -n 40000 --method fire --plan");
     return tool.run(argc, argv, [&] {
         gran::cli::require(n > 0, "-n must be positive");
         // One grain alone has nothing to press against: it would run to --max-steps.
@@ -70,6 +77,12 @@ int main(int argc, char** argv)
         gran::cli::require(o.fire.alpha_start < 1, "--fire-alpha must be below 1");
         gran::cli::require(o.fire.dt_start <= o.fire.dt_max, "--fire-dt-start must not exceed --fire-dt-max");
         o.method = gran::dem::prepare_method_from_name(method);
+        if (plan) {
+            std::cout << "grains " << n << "\ncpu_s "
+                      << gran::io::to_text(gran::dem::plan_prepare_cpu_s(static_cast<std::size_t>(n),
+                             gran::dem::prepare_ref_grains, gran::dem::prepare_ref_cpu_s(o.method))) << "\n";
+            return;
+        }
         gran::dem::set_threads(threads);
         gran::install_stop_signals();
         o.n = static_cast<std::size_t>(n);
