@@ -92,10 +92,10 @@ P_MAP_SAMPLE := s01
 P_BIG := $(if $(P_BIG_N),big,s01)
 P_FIG7_SAMPLES := $(if $(P_BIG_N),big,$(P_SAMPLES))
 # The options of the tools, from the keys (an empty key: the tool's default).
-P_PREP_OPTS := $(if $(P_PREP_METHOD),--method $(P_PREP_METHOD)) $(if $(P_D_MAX),--d-max $(P_D_MAX)) \
-    $(if $(P_KN_LEVEL),--kn-level $(P_KN_LEVEL))
-P_DEM := --inertial $(P_I) $(if $(P_INTEGRATOR),--integrator $(P_INTEGRATOR)) $(if $(P_DT),--dt-factor $(P_DT)) \
-    $(if $(P_MU),--mu $(P_MU)) $(if $(P_KN_LEVEL),--kn-level $(P_KN_LEVEL)) $(if $(P_DAMPING),--damping-mode $(P_DAMPING))
+P_PREP_OPTS := $(strip $(if $(P_PREP_METHOD),--method $(P_PREP_METHOD)) $(if $(P_D_MAX),--d-max $(P_D_MAX)) \
+    $(if $(P_KN_LEVEL),--kn-level $(P_KN_LEVEL)))
+P_DEM := $(strip --inertial $(P_I) $(if $(P_INTEGRATOR),--integrator $(P_INTEGRATOR)) $(if $(P_DT),--dt-factor $(P_DT)) \
+    $(if $(P_MU),--mu $(P_MU)) $(if $(P_KN_LEVEL),--kn-level $(P_KN_LEVEL)) $(if $(P_DAMPING),--damping-mode $(P_DAMPING)))
 
 # -n, -q and -t: make only looks (remakes no makefile while reading, see the stages).
 P_DRY := $(strip $(foreach f,n q t,$(findstring $f,$(firstword -$(MAKEFLAGS)))))
@@ -408,7 +408,22 @@ $(foreach f,$(P_FITS),$(eval $(call p_fit,$f)))
 pipe-fits: $(P_FITS:%=$(P_O)/fits/%/summary.txt)
 
 
-# --- the cost of a study (lib/dem/plan: gran-biaxial --plan, gran-prepare --plan) ---
+# --- the cost of a study ---------------------------------------------------------
+# make pipe-cost: the estimated CPU time of what the study's summary still needs, from
+# the C++ cost model (pipelines/cost.sh: gran-prepare --plan, gran-biaxial --plan, the
+# same code that sets a run's time step). A window re-runs on average half the
+# kept-checkpoint interval below its stage, then its width. Its recipe also runs under
+# make -n (it only prints), so that make -n sweep shows every setting's cost.
 .PHONY: pipe-cost
-pipe-cost:
-	@echo "pipe-cost: TODO"
+P_SUMMARY_WINS := $(sort $(foreach s,$(P_SAMPLES),$(addprefix $s/,$(P_DIV_WINS) $(P_SHEAR_WINS))) $(foreach s,$(P_FIG7_SAMPLES),$s/cs-w$(P_BIG_W)))
+p_todo = $(words $(filter-out $(wildcard $1),$1)) $(words $1)
+p_big = $(filter big/%,$1)
+p_small = $(filter-out big/%,$1)
+P_COST_WSTRAIN := $(shell awk 'BEGIN { print $(or $(P_KEEP_EVERY),$(P_CKPT_EVERY)) / 2 + 1.02 * $(P_SMALL_W) + 2e-5 }')
+pipe-cost: | $(call P_T,prepare biaxial)
+	+@printf '%s\n' 'prep $(P_N) $(call p_todo,$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran))' \
+	    'run $(P_N) $(call p_todo,$(P_CURVES))' \
+	    'window $(P_N) $(call p_todo,$(addprefix $(P_O)/win/,$(addsuffix .tri,$(call p_small,$(P_SUMMARY_WINS)))))' \
+	    $(if $(P_BIG_N),'prep $(P_BIG_N) $(call p_todo,$(P_SAMPLE_DIR)/big.gran)' 'run $(P_BIG_N) $(call p_todo,$(P_RUN)/big/curve.txt)' \
+	    'window $(P_BIG_N) $(call p_todo,$(addprefix $(P_O)/win/,$(addsuffix .tri,$(call p_big,$(P_SUMMARY_WINS)))))') | \
+	    bash pipelines/cost.sh $(P_NAME) $(BIN) '$(strip $(P_PREP_OPTS))' '$(strip $(P_DEM))' '$(P_D_MAX)' $(P_EPS) $(P_COST_WSTRAIN)

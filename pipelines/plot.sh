@@ -10,9 +10,10 @@ here=$(dirname "$0")
 dat=$out/plot/$fig
 mkdir -p "$dat" "$figdir"
 
-# gp SCRIPT 'VAR=VALUE; ...': both formats of this figure.
+# gp SCRIPT 'VAR=VALUE; ...': both formats of this figure. The values it was drawn with
+# are kept in OUT/plot/FIG/vars.gp (the pipeline test checks them against the summary).
 . "$here/draw.sh"
-gp() { draw "$figdir" "$fig" "$1" "$dat" "$2"; }
+gp() { printf '%s\n' "$2" > "$dat/vars.gp"; draw "$figdir" "$fig" "$1" "$dat" "$2"; }
 # col FILE NAME...: print the named columns of a table (rows only).
 col() {
     local f=$1; shift

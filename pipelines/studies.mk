@@ -98,13 +98,6 @@ endef
 # s_settings PARAM,VALUES: checks every value, defines each setting once.
 s_settings = $(foreach v,$2,$(call s_check,$1,$v))$(foreach v,$2,$(if $(filter $(P_NAME),$(call s_name,$1,$v)),,$(if \
     $(S_DEFINED_$(call s_name,$1,$v)),,$(eval S_DEFINED_$(call s_name,$1,$v) := 1)$(eval $(call s_setting,$(call s_name,$1,$v),$1,$v)))))
-# The estimated CPU time of every setting, before anything runs.
-S_SETTINGS = $(sort $(foreach s,$(S_RUN),$(if $(filter $(P_NAME),$s),,$s)))
-.PHONY: study-cost
-study-cost: $(foreach s,$(S_SETTINGS),$(call s_file,$s))
-	+@$(if $(MAKE_RESTARTS),exit 0;) for f in $(STUDY) $(foreach s,$(S_SETTINGS),$(call s_file,$s)); do \
-	    $(MAKE) -s --no-print-directory STUDY=$$f pipe-cost || exit 1; done | \
-	    awk '{ print } { sub(/.*estimated /, ""); t += $$1 } END { printf "total: estimated %.0f CPU min\n", t }'
 # Before the base's own pass 1 (which its stage makefile starts, before make restarts).
 $(P_STAGES_MK): | study-cost
 endif
@@ -160,4 +153,14 @@ $(FIG_ROOT)/systematics/systematics.png $(FIG_ROOT)/systematics/systematics.pdf 
     pipelines/systematics.gp pipelines/common.gp
 	bash pipelines/study.sh plot systematics $(FIG_ROOT)/systematics variant $(OUT_ROOT) \
 	    'systematics on the $(P_NAME) scale: one choice changed per point (baseline first)'
+endif
+
+# The estimated CPU time of every setting, before anything runs (after the settings above).
+ifneq ($(filter $(P_STUDY_GOALS),$(MAKECMDGOALS)),)
+S_SETTINGS = $(sort $(foreach s,$(S_RUN),$(if $(filter $(P_NAME),$s),,$s)))
+.PHONY: study-cost
+study-cost: $(foreach s,$(S_SETTINGS),$(call s_file,$s))
+	+@$(if $(MAKE_RESTARTS),exit 0;) for f in $(STUDY) $(foreach s,$(S_SETTINGS),$(call s_file,$s)); do \
+	    $(MAKE) -s --no-print-directory STUDY=$$f pipe-cost || exit 1; done | \
+	    awk '{ print } { sub(/.*estimated /, ""); t += $$1 } END { printf "total: estimated %.0f CPU min\n", t }'
 endif

@@ -2,7 +2,7 @@
 # The study of one scale on a Slurm cluster, submitted as job arrays: nothing stays
 # alive on the login node. See the README, "On a cluster".
 set -euo pipefail
-export LC_ALL=C   # make's messages are parsed below; sort and comm agree on the order
+export LC_ALL=C
 usage() {
     cat << 'EOF'
 usage: scripts/slurm-study.sh SCALE [OPTION]... [-- MAKE-VARIABLE=VALUE...]
@@ -13,8 +13,8 @@ Submits the study of SCALE (any scale of pipelines/figures.mk) to Slurm as
      task per window with --per-window), --dependency=afterok on 1,
   3. the final job: the shear fit, the windows at eps_cs, the analysis and the figures
      (make -jC GOAL), --dependency=afterok on 1 and 2.
-Only what make says is out of date is submitted (every stage is a file): after a
-failure, a cancelled or timed-out task, run the same command again. A stopped pass-1
+Only what is still to do is submitted (make lists the study's jobs: mk/slurm.mk,
+pipe-slurm-plan): after a failure, a cancelled or timed-out task, run the same command again. A stopped pass-1
 task resumes from its checkpoint, bit-identically; a stopped window starts again from
 pass 1's nearest kept checkpoint. The tools are built here first (shared file system);
 add PORTABLE=1 after -- when the compute nodes' processors differ from this one's.
@@ -87,13 +87,14 @@ if [ "$dry" = 0 ] && [ "$status" = 0 ]; then
     command -v sbatch > /dev/null || die "sbatch not found: run this on a Slurm login node (or make deps-slurm and scripts/slurm-local.sh for a private one)"
 fi
 
-# --- what the scale is made of (mk/slurm.mk reads pipelines/figures.mk's lists) ---
-plan=$("${mk[@]}" pipe-slurm-plan) || die "make could not list SCALE=$scale (see above)"
+# --- the study's job list, written by make (mk/slurm.mk: pipe-slurm-plan) ----------
+# Each target with whether it is still to do (it does not exist yet); a target that
+# exists but is out of date is remade by the final job, whose make makes all its goal needs.
+plan=$("${mk[@]}" -s pipe-slurm-plan) || die "make could not list SCALE=$scale (see above)"
 field() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print }' <<< "$plan"; }
-var() { awk -v k="$1" '$1 == "var" && $2 == k { $1 = $2 = ""; sub(/^ +/, ""); print }' <<< "$plan"; }
 out=$(field out)
 [ -n "$goal" ] || goal=$(field goal)
-[ -n "$threads" ] || threads=$(var P_THREADS)
+[ -n "$threads" ] || threads=$(field threads)
 [ -n "$threads" ] || threads=1
 mkdir -p "$out"
 out_abs=$(cd "$out" && pwd)
@@ -106,20 +107,18 @@ if [ "$status" = 0 ]; then
     "${mk[@]}" -q tools 2> /dev/null || "${mk[@]}" tools >&2 || die "building the tools failed"
 fi
 
-# --- what is out of date: make's own answer (-n with its basic debug output) ---
-dry_run=$(LC_ALL=C "${mk[@]}" -n --debug=b $goal 2>&1) || { echo "$dry_run" | grep -v "Must remake\|^ *[A-Z][a-z]* " | tail -5 >&2; die "make -n $goal failed for SCALE=$scale"; }
-remake=$(sed -n "s/^ *Must remake target '\(.*\)'\.$/\1/p" <<< "$dry_run" | sort -u)
-pick() { field "$1" | tr ' ' '\n' | grep . | sort -u | comm -12 - <(echo "$remake") || true; }
+pick() { awk -v k="$1" '$1 == k && $4 == 1 { print $2 }' <<< "$plan"; }
+total() { awk -v k="$1" '$1 == k { n++ } END { print n + 0 }' <<< "$plan"; }
 p1=$(pick pass1) win=$(pick window) csw=$(pick cswindow)
 n1=$(grep -c . <<< "$p1" || true) nw=$(grep -c . <<< "$win" || true) n3=$(grep -c . <<< "$csw" || true)
-final=0   # the goals are phony (always "must remake"): make -q says whether any work is left
+final=0   # the goals are phony: make -q (its exit status) says whether any work is left
 LC_ALL=C "${mk[@]}" -q $goal 2> /dev/null || final=1
 
 queued() { squeue -h -u "$(id -un)" -o '%i %j %T %M %l %R' 2> /dev/null | awk -v t="$tag" 'index($2, t) == 1' || true; }
 if [ "$status" = 1 ]; then
     echo "slurm-study: SCALE=$scale in $out"
-    echo "  pass 1:  $(( $(field pass1 | wc -w) - n1 )) of $(field pass1 | wc -w) samples done"
-    echo "  windows: $(( $(field window | wc -w) - nw )) of $(field window | wc -w) done; at eps_cs: $(( $(field cswindow | wc -w) - n3 )) of $(field cswindow | wc -w)"
+    echo "  pass 1:  $(( $(total pass1) - n1 )) of $(total pass1) samples done"
+    echo "  windows: $(( $(total window) - nw )) of $(total window) done; at eps_cs: $(( $(total cswindow) - n3 )) of $(total cswindow)"
     [ "$final" = 0 ] && echo "  $goal: up to date" || echo "  $goal: to be made"
     q=""
     ! command -v squeue > /dev/null || q=$(queued)
@@ -136,42 +135,29 @@ if [ "$dry" = 0 ]; then
 $q"
 fi
 
-# --- time limits: the benchmarks' rates, three times over plus five minutes ---------
-# Biaxial: the slowest one-thread CPU rate (particle steps per CPU second) in
-# bench/results/md.txt; preparation: the slowest sample of the method in
-# bench/results/prepare.txt at its largest N, scaled as N^1.5; steps from the scale's
-# strain per step I/<d> c sqrt(m_min/k_n) (<d> = 2, m_min = pi/4, k_n = 1000).
-rate=$(awk '/^#/ { if ($2 == "N") for (i = 2; i <= NF; i++) c[$i] = i - 1; next }
-    NF && $c["threads"] == 1 && (m == "" || $c["cpu_particle_steps_per_s"] < m) { m = $c["cpu_particle_steps_per_s"] }
-    END { print (m == "" ? 1e7 : m) }' "$root/bench/results/md.txt" 2> /dev/null || echo 1e7)
-prep_method=md
-[[ " $(var P_PREP) " == *" fire "* ]] && prep_method=fire
-prep=$(awk -v m="$prep_method" 'NF != 14 || $2 !~ /^[0-9]+$/ || $3 !~ /^[0-9]+$/ { next } $1 == m && ($2 > n || ($2 == n && $4 > t)) { n = $2; t = $4 }
-    END { print (n ? n " " t : "1000 30") }' "$root/bench/results/prepare.txt" 2> /dev/null || echo "1000 30")
-# Seconds of the longest task of a list, one task a line of targets, in one awk: a
-# pass-1 task (prepare N grains, load them to P_EPS), or windows (each re-runs
-# the kept-checkpoint interval P_KEEP_EVERY before its stage, then its width W, and is
-# analysed); the big sample has P_BIG_N grains. Divided by --final-cpus for the final job.
-longest() { # longest pass1|window CPUS < LIST
-    awk -v kind="$1" -v cpus="$2" -v N="$(var P_N)" -v BIGN="$(var P_BIG_N)" -v rate="$rate" -v prep="$prep" \
-        -v eps="$(var P_EPS)" -v I="$(var P_I)" -v integ="$(var P_INTEGRATOR)" -v c="$(var P_DT)" \
-        -v ck="$(var P_CKPT_EVERY)" -v ke="$(var P_KEEP_EVERY)" 'BEGIN {
-        if (c == "") c = (integ == "verlet" ? 0.3 : 0.1)
-        sps = I / 2 * c * sqrt(3.14159265 / 4 / 1000)
-        split(prep, p, " ")
-        back = (ke != "" ? ke : ck)   # the stages lie below P_KEEP_UNTIL, where checkpoints are dense
-    }
-    NF {
-        s = 0
-        for (k = 1; k <= NF; k++) {
-            n = split($k, part, "/"); name = part[n]; sample = part[n - 1]
-            g = (sample == "big" ? BIGN : N)
-            if (kind == "pass1") s += p[2] * (g / p[1]) ^ 1.5 + g * eps / sps / rate
-            else { w = name; sub(/\.tri$/, "", w); sub(/.*-w/, "", w); s += g * (back + w + 2e-5) / sps / rate + g * 2e-5 }
-        }
-        if (s / cpus > m) m = s / cpus
-    }
-    END { printf "%.0f\n", m }'
+# --- time limits: the C++ cost model's seconds (pipe-slurm-plan's cost lines), three
+# times over plus five minutes ---------------------------------------------------------
+cost() { # cost pass1 N | cost window N W: seconds of one such job
+    awk -v k="$1" -v n="$2" -v w="${3:-}" '$1 == "cost" && $2 == k && $3 == n && (k == "pass1" || $4 == w) { print $NF; f = 1 }
+        END { if (!f) print 0 }' <<< "$plan"
+}
+grains() { awk -v t="$1" '$2 == t { print $3; exit }' <<< "$plan"; }
+# Seconds of the longest task of a list (one task a line of targets), on CPUS CPUs.
+longest() { # longest CPUS < LIST
+    local line t n w s m=0
+    while read -r line; do
+        [ -n "$line" ] || continue
+        s=0
+        for t in $line; do
+            n=$(grains "$t")
+            case $t in
+            */curve.txt) s=$(awk -v a="$s" -v b="$(cost pass1 "$n")" 'BEGIN { print a + b }') ;;
+            *.tri) w=${t%.tri}; w=${w##*-w}; s=$(awk -v a="$s" -v b="$(cost window "$n" "$w")" -v n="$n" 'BEGIN { print a + b + n * 2e-5 }') ;;
+            esac
+        done
+        m=$(awk -v a="$m" -v s="$s" -v c="$1" 'BEGIN { print (s / c > a ? s / c : a) }')
+    done
+    printf '%.0f\n' "$m"
 }
 minutes() { awk -v s="$1" 'BEGIN { m = (3 * s + 300) / 60; printf "%d\n", (m == int(m) ? m : int(m) + 1) }'; }
 # Windows are grouped by sample (one array task makes every window of its sample, one
@@ -180,12 +166,12 @@ minutes() { awk -v s="$1" 'BEGIN { m = (3 * s + 300) / 60; printf "%d\n", (m == 
 if [ "$per_window" = 1 ]; then groups=$win
 else groups=$(awk 'NF { n = split($1, part, "/"); s = part[n - 1]; g[s] = g[s] (s in g ? " " : "") $1 } END { for (k in g) print g[k] }' <<< "$win" | sort); fi
 n2=$(grep -c . <<< "$groups" || true)
-s1=$(longest pass1 1 <<< "$p1")
-s2=$(longest window 1 <<< "$groups")
+s1=$(longest 1 <<< "$p1")
+s2=$(longest 1 <<< "$groups")
 # The final job: the windows at eps_cs on C CPUs, then the analysis of every window
 # (about 0.2 s per window of 10 000 grains on this machine) and the figures.
-s3=$(awk -v s="$(echo $csw | longest window "$final_cpus")" -v n="$(( $(field window | wc -w) + $(field cswindow | wc -w) ))" \
-    -v N="$(var P_N)" 'BEGIN { printf "%.0f\n", 60 + s + n * N * 2e-5 }')
+s3=$(awk -v s="$(echo $csw | longest "$final_cpus")" -v n="$(( $(total window) + $(total cswindow) ))" \
+    -v N="$(awk '$1 == "pass1" { print $3; exit }' <<< "$plan")" 'BEGIN { printf "%.0f\n", 60 + s + n * N * 2e-5 }')
 t1=${time1:-${time_all:-$(minutes "$s1")}}
 t2=${time2:-${time_all:-$(minutes "$s2")}}
 t3=${time3:-${time_all:-$(minutes "$s3")}}

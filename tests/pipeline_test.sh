@@ -39,14 +39,12 @@ awk 'NR <= 60' "$tmp/c1.txt" > "$tmp/short.txt"
 if "$bin/gran-curve" --bin 1e-4 --smooth 5e-4 "$tmp/short.txt" > /dev/null 2> "$tmp/err"; then
     bad "gran-curve: accepted a curve without a peak"
 else grep -q "run the curves further" "$tmp/err" && ok "gran-curve: refuses a curve before its peak" || bad "gran-curve: wrong message"; fi
-# Stages placed relative to the maxima; an unchanged value leaves its file untouched.
-bash "$P/stages.sh" "$tmp/st" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3
-if near "$(cat "$tmp/st/d0.5")" 0.0025 1e-4 && near "$(cat "$tmp/st/s0.25")" 0.006 1e-4 && near "$(cat "$tmp/st/p0")" 0.0065 1e-4; then
+# Stages placed relative to the maxima: the makefile make includes (one line a stage).
+bash "$P/stages.sh" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3 > "$tmp/st.mk"
+stv() { awk -v k="P_STAGE_$1" '$1 == k && $2 == ":=" { print $3 }' "$tmp/st.mk"; }
+if near "$(stv d0.5)" 0.0025 1e-4 && near "$(stv s0.25)" 0.006 1e-4 && near "$(stv p0)" 0.0065 1e-4 && near "$(stv cv)" 0.005 1e-4; then
     ok "stages: eps_cv (1 - D), eps_peak (1 - D), eps_peak + (k - 1.5) W"
-else bad "stages: d0.5 $(cat "$tmp/st/d0.5") s0.25 $(cat "$tmp/st/s0.25") p0 $(cat "$tmp/st/p0")"; fi
-touch -d '2000-01-01' "$tmp/st/d0.5"
-bash "$P/stages.sh" "$tmp/st" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3
-[ "$(stat -c %Y "$tmp/st/d0.5")" = "$(date -d 2000-01-01 +%s)" ] && ok "stages: unchanged values keep their time stamp" || bad "stages: rewrote an unchanged stage"
+else bad "stages: d0.5 $(stv d0.5) s0.25 $(stv s0.25) p0 $(stv p0)"; fi
 # A band along x - y = const (p = 1, q = -1) of Gaussian profile, sigma = 0.03 of
 # the spacing, on a 64 x 64 map of a 40 x 30 cell: FWHM = 2.3548 sigma x spacing
 # (gran-band, as the pipeline's band.txt is made).
@@ -143,6 +141,71 @@ sleep 1
 rm "$tmp/fig/fig1.pdf" "$tmp/fig/fig1.png"
 "${mk[@]}" fig1 > "$tmp/log3" 2>&1
 cmp -s "$tmp/fig1-first.pdf" "$tmp/fig/fig1.pdf" && ok "a redrawn PDF is byte-identical" || bad "a redrawn fig1.pdf differs from the first"
+
+# make -n writes nothing (mk2's output folder above was only planned).
+[ ! -e "$tmp/out2" ] && [ ! -e "$tmp/fig2" ] && ok "make -n fig4 wrote nothing" || bad "make -n fig4 wrote $(ls "$tmp/out2" 2>&1 | head -3)"
+
+# Every figure states the stages of the summary: the values each was drawn with
+# (OUT/plot/FIG/vars.gp) against summary.txt, so that no figure is left from an older fit.
+consistent() { # consistent OUT FIG: prints the mismatches
+    local o=$1 f=$2
+    awk 'FNR == 1 { k++ } k == 1 && !/^#/ { v[$1] = $2; next }
+        { n = split($0, a, ";"); for (i = 1; i <= n; i++) { split(a[i], kv, "="); gsub(/ /, "", kv[1]); g[FILENAME, kv[1]] = kv[2] } }
+        END {
+            split("fig1 ecv eps_cv|fig1 epeak eps_peak|fig7 ecs eps_cs|fig6 ec eps_cs|fig5 ec eps_cv|fig4 ecv eps_cv", c, "|")
+            for (j in c) { split(c[j], w, " "); file = dir "/" w[1] "/vars.gp"
+                if (!((file, w[2]) in g)) { print w[1] ": no " w[2]; continue }
+                x = g[file, w[2]] + 0; y = v[w[3]] + 0
+                if (x != y && (x - y) ^ 2 > (1e-5 * y) ^ 2) print w[1] " " w[2] " " x " but summary " w[3] " " y }
+        }' dir="$o/plot" "$f/summary.txt" "$o"/plot/fig1/vars.gp "$o"/plot/fig4/vars.gp "$o"/plot/fig5/vars.gp \
+        "$o"/plot/fig6/vars.gp "$o"/plot/fig7/vars.gp
+}
+m=$(consistent "$tmp/out" "$tmp/fig")
+[ -z "$m" ] && ok "fig1, fig4-fig7 state the summary's eps_cv, eps_peak, eps_cs" || bad "figures and summary disagree: $m"
+
+# A study of one's own: a file that includes the tiny study and changes two keys (the
+# smoothing that finds the maxima, the divergence stages), sharing tiny's samples and
+# pass-1 runs: one make figures STUDY=... runs it end to end into OUT_ROOT/mine and
+# FIG_ROOT/mine, and converges (make -q quiet).
+cat > "$tmp/mine.mk" << 'EOF2'
+include studies/tiny.mk
+P_SMOOTH := 2e-3
+P_DIV_DELTAS := 0.7 0.4
+P_SAMPLE_DIR := tiny/samples
+P_RUN_DIR := tiny/run
+EOF2
+mm=(make --no-print-directory -C "$root" BIN="$bin" STUDY="$tmp/mine.mk" OUT_ROOT="$tmp/outroot" FIG_ROOT="$tmp/figroot")
+"${mm[@]}" -j2 figures > "$tmp/m1" 2>&1 || { tail -5 "$tmp/m1" >&2; bad "make figures STUDY=mine.mk failed"; }
+mo=$tmp/outroot/mine mf=$tmp/figroot/mine
+[ -s "$mf/fig7.png" ] && [ -s "$mf/summary.txt" ] && [ -s "$mo/stages/d0.7" ] && [ ! -e "$mo/stages/d0.8" ] &&
+    ! grep -q -e pass1.sh -e gran-prepare "$tmp/m1" && "${mm[@]}" -q figures &&
+    ok "a study file with two changed keys: end to end, tiny's pass 1 shared, make -q quiet after one make" ||
+    bad "make figures STUDY=mine.mk: $(ls "$mf" 2>&1 | paste -sd' ' | cut -c1-100)"
+# Its stages move (a wider smoothing): one make recomputes the moved stages' windows and
+# every figure, and converges; every figure states the new stages.
+sed -i 's/^P_SMOOTH := 2e-3/P_SMOOTH := 4e-3/' "$tmp/mine.mk"
+cp "$mo/stages/cv" "$tmp/cv-before"
+rm "$mo/curves/peaks.txt"   # a key change alone is not a prerequisite: the maxima are found again
+"${mm[@]}" -j2 figures > "$tmp/m2" 2>&1 || { tail -5 "$tmp/m2" >&2; bad "make figures after moving the stages failed"; }
+want_cv=$(awk '$1 == "eps_cv" { printf "%.6g", $2 }' "$mo/curves/peaks.txt")
+m=$(consistent "$mo" "$mf")
+if ! cmp -s "$tmp/cv-before" "$mo/stages/cv" && [ "$(cat "$mo/stages/cv")" = "$want_cv" ] && [ -z "$m" ] &&
+    "${mm[@]}" -q figures && ! grep -q "run make again" "$tmp/m2"; then
+    ok "moved stages ($(cat "$tmp/cv-before") -> $want_cv): one make recomputes them, figures agree, make -q quiet"
+else bad "after moving the stages: cv $(cat "$mo/stages/cv") (peaks: $want_cv), mismatches '$m', make -q: $("${mm[@]}" -q figures && echo quiet || echo 'work left')"; fi
+
+# Hostile paths (issue 29): a blank in a path is refused when the makefile is read,
+# naming the variable, before anything runs (a recipe's rm -rf would take the part
+# before the blank).
+mkdir -p "$tmp/host"
+touch "$tmp/host/keep"
+for v in OUT_ROOT FIG_ROOT PIPE_OUT; do
+    if make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny "$v=$tmp/host/a b" figures > "$tmp/h" 2>&1; then
+        bad "$v with a blank was accepted"
+    elif grep -q "$v=.*white space" "$tmp/h" && [ -e "$tmp/host/keep" ] && [ "$(ls "$tmp/host")" = keep ]; then
+        ok "$v with a blank: refused by name, nothing written or removed"
+    else bad "$v with a blank: $(head -2 "$tmp/h")"; fi
+done
 
 # --- studies over scales on the tiny base (make sweep, make fss, make systematics) --
 st=(make --no-print-directory -C "$root" BIN="$bin" STUDY_BASE=tiny OUT_ROOT="$tmp/outroot" FIG_ROOT="$tmp/figroot"
