@@ -5,7 +5,8 @@
 #   make PORTABLE=1   the same without -march=native (results are bit-identical)
 #   make test         unit + golden + bad-input tests (SAN=1: under ASan/UBSan)
 #   make deps         install the Debian packages the project needs
-#   make bench        benchmarks; make figures: every figure (SCALE=quick|paper)
+#   make bench        benchmarks; make figures: every figure (SCALE=quick|paper, or
+#                     STUDY=FILE: a study file, studies/*.mk)
 
 SHELL := bash
 .SHELLFLAGS := -eu -o pipefail -c

@@ -8,7 +8,9 @@ set autoscale xfixmax
 unset xlabel
 set format x ''
 set ylabel 'τ = (σ_1 − σ_3)/σ_3'
-set key bottom right
+# Keys and labels in the empty corners: below the τ plateau on the right (the peak's
+# label is at the bottom), and under the ε_v curve.
+set key right center
 set arrow 1 from epeak, graph 0 to epeak, graph 1 nohead dt 2 lc rgb '#b2182b'
 set label 1 sprintf('peak ε_1 = %.4g ± %.2g', epeak, epeake) at epeak, graph 0.1 offset 0.5,0 font ',9' tc rgb '#b2182b'
 do for [k=0:2] {
@@ -26,7 +28,7 @@ set ylabel 'ε_v'
 set key top right
 set arrow 1 from ecv, graph 0 to ecv, graph 1 nohead dt 2 lc rgb '#1b7837'
 set label 1 sprintf('ε_{cv} = %.4g ± %.2g', ecv, ecve) at ecv, graph 0.1 offset 0.5,0 font ',9' tc rgb '#1b7837'
-set label 2 errs at graph 0.02, graph 0.06 font ',8'
+set label 2 errs at graph 0.3, graph 0.15 font ',8'
 plot dir.'/mean.dat' u 1:($2-$3):($2+$3) w filledcurves lc rgb '#c7e9c0' notitle, \
      '' u 1:2 w l lw 1.5 lc rgb '#006d2c' title 'ε_v (ensemble mean)', \
      dir.'/stages.dat' u ($4 == 0 ? $1 : NaN):2 w p pt 7 ps 1.1 lc rgb '#1b7837' title 'divergence stages (figs 4, 5)'

@@ -16,7 +16,7 @@ plot for [i=0:nb-1] dir.'/norm.dat' index i u 1:2:3 w yerrorlines pt 7 ps 0.6 lc
      title sprintf('Δ = %s', word(deltas, i + 1))
 unset logscale
 set autoscale
-set key top right
+set key bottom center   # the empty corner under the ε_v maximum
 set xlabel 'ε_1'
 set ylabel 'ε_v'
 set title '(b) the stages on the ε_v curve' font ',10'

@@ -1,11 +1,18 @@
 # make fss: the lengths and the exponents against the cell edge L / D_max, one point
-# per system size, with their errors (an unconstrained exponent: no bar, ringed by an
+# per system size (a tick at each), with their errors (an unconstrained exponent: no bar, ringed by an
 # open circle).
 set multiplot layout 2, 2 title title font ',11'
 stats dir.'/cell_over_Dmax.dat' u 1 nooutput
 set logscale x
-set format x '%g'
 set xrange [STATS_min / 1.4:STATS_max * 1.4]
+# A tick at each system size (its cell edge), none between.
+nsize = STATS_records
+set xtics () nomirror
+unset mxtics
+do for [i=0:nsize-1] {
+    stats dir.'/cell_over_Dmax.dat' every ::i::i u 1 nooutput
+    set xtics add (sprintf('%.3g', STATS_min) STATS_min)
+}
 set offsets 0, 0, graph 0.05, graph 0.05
 set xlabel 'cell edge L / D_{max}'
 set key top left

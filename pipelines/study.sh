@@ -114,7 +114,7 @@ plot)
             }
         }' "$dir/summary.txt"
     textual=$(awk '!/^#/ && $1 !~ /^[-+0-9.eE]+$/ { t = 1 } END { print t + 0 }' "$dir/summary.txt")
-    case $kind in sweep | fss) size='w=11; h=6.5' ;; *) size='w=12; h=9' ;; esac
+    case $kind in sweep) size='w=14; h=6.5' ;; fss) size='w=11; h=6.5' ;; *) size='w=12; h=9' ;; esac
     . "$here/draw.sh"
     draw "$dir" "$kind" "$kind.gp" "$dat" "xname='$xname'; textual=$textual; title='$title'; $size"
     ;;
