@@ -29,12 +29,14 @@ plot d.'rho_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t
      d.'rho_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ρ_s', \
      d.'rho_s.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#2166ac' notitle
 set ylabel 'ν'
+set key top center   # the top left holds the smallest size's ν_s
 set label 1 'ringed: unconstrained' at graph 0.98, graph 0.06 right font ',9'
 plot d.'nu_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ν_v', \
      d.'nu_v.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#b2182b' notitle, \
      d.'nu_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ν_s', \
      d.'nu_s.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#2166ac' notitle
 unset label 1
+set key top left
 set ylabel 'strain'
 plot d.'eps_cv.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ε_{cv}', \
      d.'eps_peak.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ε_{peak}', \
