@@ -128,7 +128,7 @@ P_CURVES := $(P_SAMPLES:%=$(P_RUN)/%/curve.txt)
 define p_sample
 $(P_SAMPLE_DIR)/$1.gran: | $(call P_T,prepare)
 	@mkdir -p $$(@D)
-	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3 $(strip $(P_PREP_OPTS)) -o $$@ -q
+	$$(LAUNCH) $(BIN)/gran-prepare -n $2 --seed $3$(if $(P_PREP_OPTS), $(P_PREP_OPTS)) -o $$@ -q
 $(P_SAMPLE_DIR)/$1.info: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,convert)
 	$(BIN)/gran-convert --info $$< -o $$@
 $(P_RUN)/$1/curve.txt: $(call p_deps,$(P_SAMPLE_DIR)/$1.gran) | $(call P_T,biaxial)
