@@ -19,12 +19,16 @@ int main(int argc, char** argv)
     std::string input = "-", output, fields_text = "div,shear", map_file;
     std::optional<std::uint64_t> shuffle_seed, levels, map_level;
     int threads = 0, shuffles = 1;
+    bool subtract_mean = false;
     tool.output_option(output);
     tool.threads_option(threads);
     tool.option("fields", fields_text, "LIST", "compute only these invariants: div, shear or both");
     tool.option("shuffle", shuffle_seed, "SEED", "null test: shuffle the gradients among the triangles first");
     tool.option("shuffles", shuffles, "N",
                 "with --shuffle: the mean over N shuffles, seeds SEED .. SEED+N-1 (the triangles read once)");
+    tool.flag("subtract-mean", subtract_mean,
+              "the fluctuation field: subtract the area-weighted mean gradient of all triangles first "
+              "(after --shuffle); level 0 (then zero) is left out");
     tool.option("levels", levels, "N", "levels 0 .. N-1 (default: down to about one triangle per cell, 4^k <= triangles)");
     tool.option("map-level", map_level, "K", "level of the per-cell map written with --map");
     tool.output_file_option("map", map_file, "FILE", "write the per-cell map of --map-level to FILE (- for standard output)");
@@ -35,8 +39,13 @@ int main(int argc, char** argv)
         "whole cell, W = Lx), 1, 2, ... A column is written only for each field asked.\n"
         "Map columns (--map): cx cy L div absdiv shear, one row per non-empty cell (x fastest):\n"
         "cx cy the cell centre, div signed, absdiv = |div|; '# cellsize Wx Wy' and '# level K'.\n"
+        "--subtract-mean: the gradient minus the field's homogeneous part, its area-weighted\n"
+        "mean (for a full periodic tiling the cell's own strain up to rounding; with rattler\n"
+        "triangles dropped, the mean of those left). '# subtracted dudx dudy dvdx dvdy' records\n"
+        "it, '# cell_strain' the cell's (Lx2/Lx - 1, 0, 0, Ly2/Ly - 1) when '# cell2' differs.\n"
         "--threads 0 (the default): one per core, for parsing the table.");
     tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
+    tool.example("gran-cg --subtract-mean triangles.txt -o fluct.txt");
     tool.example("gran-cg triangles.txt --fields shear --map-level 5 --map shear_map.txt -o scales.txt");
     return tool.run(argc, argv, [&] {
         gran::cli::require_non_negative("threads", threads);
@@ -54,9 +63,18 @@ int main(int argc, char** argv)
             throw gran::UsageError("--map-level must be between 0 and " + std::to_string(limit));
         auto tris = gran::strain::read_triangles(input, threads);
         const int deepest = levels ? int(*levels) - 1 : gran::strain::default_max_level(tris.size());
-        auto rows = shuffle_seed ? gran::strain::coarse_grain_shuffled(tris, fields, deepest, *shuffle_seed, shuffles)
-                                 : gran::strain::coarse_grain(tris, fields, deepest);
+        std::vector<gran::strain::ScaleRow> rows;
+        if (shuffle_seed)
+            rows = gran::strain::coarse_grain_shuffled(tris, fields, deepest, *shuffle_seed, shuffles, subtract_mean);
         if (shuffle_seed) gran::strain::shuffle_gradients(tris, *shuffle_seed);  // the map shows the first shuffle
+        std::optional<gran::strain::Gradient> subtracted, cell_strain;
+        if (subtract_mean) {
+            subtracted = gran::strain::subtract_mean_gradient(tris);
+            if (tris.box2.lx() != tris.box.lx() || tris.box2.ly() != tris.box.ly())
+                cell_strain = gran::strain::cell_gradient(tris);
+        }
+        if (!shuffle_seed) rows = gran::strain::coarse_grain(tris, fields, deepest);
+        if (subtract_mean) gran::strain::drop_whole_cell(rows);
         std::optional<gran::io::Output> map_out;
         if (!map_file.empty()) {
             map_out.emplace(map_file);
@@ -64,8 +82,12 @@ int main(int argc, char** argv)
                                          fields, tris.box, int(*map_level));
         }
         gran::io::Output out(output);
-        gran::strain::write_scale_table(out.stream(), rows, fields, tris.box, shuffle_seed ? &*shuffle_seed : nullptr,
-                                        shuffles);
+        gran::strain::ScaleTableNotes notes;
+        notes.shuffle_seed = shuffle_seed ? &*shuffle_seed : nullptr;
+        notes.shuffles = shuffles;
+        notes.subtracted = subtracted ? &*subtracted : nullptr;
+        notes.cell_strain = cell_strain ? &*cell_strain : nullptr;
+        gran::strain::write_scale_table(out.stream(), rows, fields, tris.box, notes);
         if (map_out) map_out->commit();
         out.commit();
     });

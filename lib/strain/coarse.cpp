@@ -188,8 +188,48 @@ void shuffle_gradients(TriangleField& f, std::uint64_t seed)
     rng.shuffle(f.grad);
 }
 
+Gradient mean_gradient(const TriangleField& f)
+{
+    // Long double sums: the fluctuation of an affine field must come out at rounding level.
+    long double a = 0, xx = 0, xy = 0, yx = 0, yy = 0;
+    for (std::size_t t = 0; t < f.size(); ++t) {
+        const long double w = f.area[t];
+        const Gradient& g = f.grad[t];
+        a += w;
+        xx += w * g.dudx;
+        xy += w * g.dudy;
+        yx += w * g.dvdx;
+        yy += w * g.dvdy;
+    }
+    if (!(a > 0)) return {};
+    return {static_cast<double>(xx / a), static_cast<double>(xy / a), static_cast<double>(yx / a),
+            static_cast<double>(yy / a)};
+}
+
+Gradient subtract_mean_gradient(TriangleField& f)
+{
+    const Gradient m = mean_gradient(f);
+    for (auto& g : f.grad) {
+        g.dudx -= m.dudx;
+        g.dudy -= m.dudy;
+        g.dvdx -= m.dvdx;
+        g.dvdy -= m.dvdy;
+    }
+    return m;
+}
+
+void drop_whole_cell(std::vector<ScaleRow>& rows)
+{
+    std::erase_if(rows, [](const ScaleRow& r) { return r.level == 0; });
+}
+
+Gradient cell_gradient(const TriangleField& f)
+{
+    return {f.box2.lx() / f.box.lx() - 1, 0, 0, f.box2.ly() / f.box.ly() - 1};
+}
+
 std::vector<ScaleRow> coarse_grain_shuffled(const TriangleField& f, const FieldSet& fields, int max_level,
-                                            std::uint64_t seed, int count)
+                                            std::uint64_t seed, int count, bool subtract_mean)
 {
     if (count < 1) throw UsageError("the number of shuffles must be at least 1");
     std::vector<ScaleRow> mean;
@@ -197,6 +237,7 @@ std::vector<ScaleRow> coarse_grain_shuffled(const TriangleField& f, const FieldS
     for (int k = 0; k < count; ++k) {
         g.grad = f.grad;
         shuffle_gradients(g, seed + static_cast<std::uint64_t>(k));
+        if (subtract_mean) subtract_mean_gradient(g);
         auto rows = coarse_grain(g, fields, max_level);
         if (k == 0) {
             mean = rows;
@@ -217,6 +258,17 @@ std::vector<ScaleRow> coarse_grain_shuffled(const TriangleField& f, const FieldS
 void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
                        const Box& box, const std::uint64_t* shuffle_seed, int shuffles)
 {
+    ScaleTableNotes notes;
+    notes.shuffle_seed = shuffle_seed;
+    notes.shuffles = shuffles;
+    write_scale_table(out, rows, fields, box, notes);
+}
+
+void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
+                       const Box& box, const ScaleTableNotes& notes)
+{
+    const std::uint64_t* shuffle_seed = notes.shuffle_seed;
+    const int shuffles = notes.shuffles;
     std::vector<std::string> cols{"level", "W", "L", "ncells"};
     if (fields.div) cols.emplace_back("div");
     if (fields.shear) cols.emplace_back("shear");
@@ -225,6 +277,14 @@ void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, con
     w.meta("origin", std::vector<double>{box.xlo, box.ylo});
     if (shuffle_seed) w.meta("shuffle", std::to_string(*shuffle_seed));
     if (shuffle_seed && shuffles > 1) w.meta("shuffles", std::to_string(shuffles));
+    auto gradient_meta = [&](const char* key, const Gradient& g) {
+        w.meta(key, std::vector<double>{g.dudx, g.dudy, g.dvdx, g.dvdy});
+    };
+    if (notes.subtracted) {
+        w.meta("subtract", "mean");
+        gradient_meta("subtracted", *notes.subtracted);
+    }
+    if (notes.cell_strain) gradient_meta("cell_strain", *notes.cell_strain);
     for (const auto& r : rows) {
         std::vector<double> v{static_cast<double>(r.level), r.W, r.L, static_cast<double>(r.ncells)};
         if (fields.div) v.push_back(r.div);

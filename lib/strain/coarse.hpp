@@ -51,18 +51,52 @@ std::vector<CellValue> cell_map(const TriangleField& f, const FieldSet& fields, 
 /// Null test: permute the gradients randomly among the triangles (same geometry).
 void shuffle_gradients(TriangleField& f, std::uint64_t seed);
 
+/// The area-weighted mean gradient of all triangles, Σ a G / Σ a: the homogeneous
+/// (affine) part of the field over the window. For a full periodic tiling it equals the
+/// cell's own strain (h2 − h1) h1⁻¹ up to rounding (gran-grad's boundary triangles carry
+/// the cell's deformation); with triangles left out (rattlers) it is the mean of what is
+/// left, which is what a fluctuation of that field must subtract. Zero for no area.
+Gradient mean_gradient(const TriangleField& f);
+
+/// The fluctuation field: subtract the area-weighted mean gradient from every triangle's
+/// gradient (the whole-cell mean of the result is then zero up to rounding). Returns the
+/// gradient subtracted.
+Gradient subtract_mean_gradient(TriangleField& f);
+
+/// Remove the level-0 row (the whole cell) from a scale table: for the fluctuation field
+/// it is the mean that was subtracted, zero up to rounding, and carries no information.
+void drop_whole_cell(std::vector<ScaleRow>& rows);
+
+/// The cell's homogeneous strain over the window from the two boxes, (h2 − h1) h1⁻¹ =
+/// diag(Lx2/Lx − 1, Ly2/Ly − 1) (a rectangular cell neither shears nor rotates).
+Gradient cell_gradient(const TriangleField& f);
+
 /// The null test with several shuffles: the scale table of each of count shuffles
 /// (seeds seed, seed + 1, ..., each from f's own order), div and shear averaged over
 /// them (the geometry, hence W, L and ncells, is the same). count 1 is exactly
-/// coarse_grain after shuffle_gradients(seed).
+/// coarse_grain after shuffle_gradients(seed). With subtract_mean, each shuffled field's
+/// own mean gradient is subtracted after the shuffle (its fluctuation field: the
+/// permutation moves gradients to triangles of other areas, so the mean changes).
 std::vector<ScaleRow> coarse_grain_shuffled(const TriangleField& f, const FieldSet& fields, int max_level,
-                                            std::uint64_t seed, int count);
+                                            std::uint64_t seed, int count, bool subtract_mean = false);
+
+/// Options of the scale table's metadata.
+struct ScaleTableNotes {
+    const std::uint64_t* shuffle_seed = nullptr;  ///< `# shuffle SEED`
+    int shuffles = 1;                             ///< `# shuffles N` when N > 1
+    const Gradient* subtracted = nullptr;         ///< `# subtracted dudx dudy dvdx dvdy` (fluctuation field)
+    const Gradient* cell_strain = nullptr;        ///< `# cell_strain dudx dudy dvdx dvdy`
+};
 
 /// `level W L ncells div shear` (a column only for each requested field), with
 /// `# cell`, `# origin` and, for the null test, `# shuffle SEED` (and `# shuffles N`
 /// when N > 1).
 void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
                        const Box& box, const std::uint64_t* shuffle_seed = nullptr, int shuffles = 1);
+/// The same with the fluctuation field's notes (`# subtract mean`, `# subtracted ...`,
+/// `# cell_strain ...`).
+void write_scale_table(std::ostream& out, const std::vector<ScaleRow>& rows, const FieldSet& fields,
+                       const Box& box, const ScaleTableNotes& notes);
 /// `cx cy L div absdiv shear` (div and absdiv only with div, shear only with shear),
 /// with `# level K` and `# cellsize Wx Wy`.
 void write_cell_map(std::ostream& out, const std::vector<CellValue>& cells, const FieldSet& fields,

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/random.hpp"
 #include "io/table.hpp"
 #include "strain/coarse.hpp"
 
@@ -195,4 +196,134 @@ TEST_CASE("several shuffles: the mean of the single-shuffle tables, and one is t
     const std::uint64_t seed = 41;
     strain::write_scale_table(out, three, {}, f.box, &seed, 3);
     CHECK(out.str().find("# shuffle 41\n# shuffles 3\n") != std::string::npos);
+}
+
+namespace {
+
+/// A periodic n × n square lattice of cells of side h, each split into two triangles
+/// (centroids at 1/3 and 2/3 of the diagonal), all with area h²/2.
+strain::TriangleField lattice(std::size_t n, double h)
+{
+    strain::TriangleField f;
+    f.box = {0, h * static_cast<double>(n), 0, h * static_cast<double>(n)};
+    f.box2 = f.box;
+    for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i)
+            for (double s : {1.0 / 3, 2.0 / 3}) {
+                f.cx.push_back(h * (static_cast<double>(i) + s));
+                f.cy.push_back(h * (static_cast<double>(j) + (1 - s)));
+                f.area.push_back(h * h / 2);
+                f.grad.push_back({});
+            }
+    return f;
+}
+
+/// A standard normal number from two uniforms (Box–Muller), so the test does not depend
+/// on the standard library's distributions.
+double normal(Random& rng)
+{
+    const double u1 = 1 - rng.uniform(), u2 = rng.uniform();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+}
+
+} // namespace
+
+TEST_CASE("the fluctuation of an affine field is zero at every level", "[strain][coarse][fluctuation]")
+{
+    // Triangles of unequal areas anywhere in the cell, every one with the same gradient.
+    strain::TriangleField f;
+    f.box = {-3, 7, 2, 8};
+    f.box2 = f.box;
+    Random rng(11);
+    const strain::Gradient G{1.3e-3, -4e-4, 7e-4, -2.1e-3};
+    for (int t = 0; t < 400; ++t) {
+        f.cx.push_back(rng.uniform(-3, 7));
+        f.cy.push_back(rng.uniform(2, 8));
+        f.area.push_back(rng.uniform(0.01, 0.5));
+        f.grad.push_back(G);
+    }
+    const auto m = strain::mean_gradient(f);
+    REQUIRE(m.dudx == Approx(G.dudx).epsilon(1e-15));
+    REQUIRE(m.dvdy == Approx(G.dvdy).epsilon(1e-15));
+    const auto raw = strain::coarse_grain(f, {}, 4);
+    const auto s = strain::subtract_mean_gradient(f);
+    REQUIRE(s.dudy == Approx(G.dudy).epsilon(1e-15));
+    auto rows = strain::coarse_grain(f, {}, 4);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        // The raw field is G everywhere; its fluctuation is zero to rounding (|G| ~ 2e-3).
+        REQUIRE(raw[r].div == Approx(std::abs(G.dudx + G.dvdy)).epsilon(1e-12));
+        REQUIRE(rows[r].div <= 1e-18);
+        REQUIRE(rows[r].shear <= 1e-18);
+        REQUIRE(rows[r].ncells == raw[r].ncells);
+    }
+    strain::drop_whole_cell(rows);
+    REQUIRE(rows.size() == raw.size() - 1);
+    REQUIRE(std::none_of(rows.begin(), rows.end(), [](const auto& r) { return r.level == 0; }));
+    REQUIRE(rows[0].level == -1);
+    REQUIRE(rows[1].level == 1);
+}
+
+TEST_CASE("a zero-mean uncorrelated field: the mean |fluctuation divergence| falls as 1/L",
+          "[strain][coarse][fluctuation]")
+{
+    // 256 × 256 × 2 triangles with independent normal gradients plus an affine part.
+    // A cell of level k holds m = 2 (256/2^k)^2 triangles of equal area, so its mean
+    // divergence is normal with variance 2/m (dudx + dvdy, each of variance 1):
+    // <|div|> = sqrt(2/pi) sqrt(2/m), and L = sqrt(m a): <|div|> ∝ 1/L.
+    auto f = lattice(256, 1.0);
+    Random rng(5);
+    for (auto& g : f.grad) g = {normal(rng) + 3, normal(rng), normal(rng) - 1, normal(rng) + 2};
+    const auto s = strain::subtract_mean_gradient(f);
+    // The subtracted mean is the affine part, up to the noise of 131 072 draws.
+    REQUIRE(s.dudx == Approx(3).margin(0.02));
+    REQUIRE(s.dvdy == Approx(2).margin(0.02));
+    auto rows = strain::coarse_grain(f, {}, 8);
+    strain::drop_whole_cell(rows);
+    std::vector<double> lnL, lny;
+    for (const auto& r : rows) {
+        if (r.level < 4) continue; // levels 1 .. 3: at most 64 cells, a noisy mean
+        const double m = 2 * std::pow(256.0 / std::ldexp(1.0, r.level), 2);
+        REQUIRE(r.L == Approx(std::sqrt(m * 0.5)).epsilon(1e-12));
+        // The relative standard error of a mean of |normal| over 4^k cells is
+        // sqrt(pi/2 - 1)/2^k = 0.755/2^k: within 3.5 of them.
+        REQUIRE(r.div == Approx(std::sqrt(2 / M_PI) * std::sqrt(2 / m)).epsilon(2.7 / std::ldexp(1.0, r.level) + 1e-3));
+        lnL.push_back(std::log(r.L));
+        lny.push_back(std::log(r.div));
+    }
+    // Least-squares slope of ln <|div|> against ln L over levels 4 .. 8 (its noise ~0.02).
+    const double n = static_cast<double>(lnL.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t k = 0; k < lnL.size(); ++k) {
+        sx += lnL[k], sy += lny[k], sxx += lnL[k] * lnL[k], sxy += lnL[k] * lny[k];
+    }
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    REQUIRE(slope == Approx(-1).margin(0.05));
+}
+
+TEST_CASE("the shuffled fluctuation subtracts each shuffle's own mean", "[strain][coarse][fluctuation]")
+{
+    auto f = hand_made();
+    const auto rows = strain::coarse_grain_shuffled(f, {}, 1, 3, 1, true);
+    auto g = f;
+    strain::shuffle_gradients(g, 3);
+    strain::subtract_mean_gradient(g);
+    const auto want = strain::coarse_grain(g, {}, 1);
+    REQUIRE(rows.size() == want.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        REQUIRE(rows[r].div == Approx(want[r].div).margin(1e-15));
+        REQUIRE(rows[r].shear == Approx(want[r].shear).margin(1e-15));
+    }
+    REQUIRE(rows[1].div == Approx(0).margin(1e-15)); // level 0: the whole cell
+}
+
+TEST_CASE("the cell's strain comes from the two boxes", "[strain][coarse][fluctuation]")
+{
+    strain::TriangleField f;
+    f.box = {1, 5, -1, 1};
+    f.box2 = {0.9, 5.1, -1, 0.99};
+    const auto g = strain::cell_gradient(f);
+    REQUIRE(g.dudx == Approx(0.05));
+    REQUIRE(g.dvdy == Approx(-0.005));
+    REQUIRE(g.dudy == 0);
+    REQUIRE(g.dvdx == 0);
 }
