@@ -23,9 +23,16 @@ int main(int argc, char** argv)
         "(or, past it, has none) and every later one are saturated (column saturated; at\n"
         "least --min-fit curves are kept unsaturated); --saturation FILE writes the\n"
         "saturation length Lsat (error-weighted mean L* of the saturated curves) and max_eps\n"
-        "(midway between the last growing curve and the first saturated one).");
+        "(midway between the last growing curve and the first saturated one).\n"
+        "A second crossover length, the onset of the plateau: going up in L, where the curve\n"
+        "first comes within a factor 1 + f (--onset-fraction, 0.1) of the fitted plateau (the\n"
+        "first point inside and the one before it interpolated in ln L, ln y). Lonset_err: half the\n"
+        "spread of the onsets of the curve moved up and down by its errors (the plateau the\n"
+        "other way). On a smooth crossover the onset lies above the asymptotes' intersection\n"
+        "L* (for y = L^-rho (1 + (L/L*)^2)^(rho/2), rho = 0.6, f = 0.1: 1.64 L*), on a sharp\n"
+        "break below it (L* (1 + f)^(-1/rho)). --saturation also writes Lsat_onset.");
     std::string input = "-", output, y, exclude, saturation;
-    double max_eps = 1e300;
+    double max_eps = 1e300, onset_fraction = gran::scaling::default_onset_fraction;
     bool allow_none = false;
     long min_fit = 3;
     tool.output_option(output);
@@ -34,11 +41,16 @@ int main(int argc, char** argv)
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E", false);
     tool.flag("allow-none", allow_none, "a curve without a crossover gets found = 0 instead of stopping");
     tool.option("saturation", saturation, "FILE", "write '# param value err' rows Lsat max_eps saturated_from nsaturated");
+    tool.option("onset-fraction", onset_fraction, "F", "plateau onset: where the curve stays within (1 + F) x plateau",
+                false);
     tool.option("min-fit", min_fit, "N", "curves always kept unsaturated");
     tool.positional("table", input);
     tool.epilog("Reads:  eps1 L COLUMN COLUMN_err (other columns ignored)\n"
-                "Writes: eps1 Lstar Lstar_err rho rho_err found saturated, one row per eps1\n"
-                "        (found = 0: no crossover, Lstar and the rest 0)");
+                "Writes: eps1 Lstar Lstar_err rho rho_err found saturated Lonset Lonset_err onset_found\n"
+                "        plateau plateau_err (the fitted y above L*),\n"
+                "        one row per eps1 (found = 0: no crossover, Lstar and the rest 0;\n"
+                "        onset_found = 0: the curve never comes within the band,\n"
+                "        -1: it is inside from its first L on, Lonset = that L, an upper bound)");
     tool.example("gran-crossover --y shear --allow-none --saturation sat.txt long.txt");
     return tool.run(argc, argv, [&] {
         const auto table = gran::io::read_table(input);
@@ -50,15 +62,16 @@ int main(int argc, char** argv)
         if (curves.curves.empty()) throw gran::Failure("no curve left to fit");
         gran::scaling::require_positive_values(curves);
         gran::cli::require(min_fit >= 0, "--min-fit must not be negative");
+        gran::cli::require(onset_fraction > 0 && onset_fraction < 10, "--onset-fraction must be in (0, 10)");
         std::vector<gran::scaling::CrossoverRow> rows;
         for (const auto& c : curves.curves) {
             gran::scaling::CrossoverRow r;
             r.eps1 = c.eps1;
             if (allow_none) {
-                auto f = gran::scaling::try_fit_crossover(c);
+                auto f = gran::scaling::try_fit_crossover(c, nullptr, onset_fraction);
                 if ((r.found = f.has_value())) r.fit = *f;
             } else {
-                r.fit = gran::scaling::fit_crossover(c);
+                r.fit = gran::scaling::fit_crossover(c, onset_fraction);
                 r.found = true;
             }
             rows.push_back(r);
@@ -74,11 +87,16 @@ int main(int argc, char** argv)
         }
         gran::io::Output out(output);
         {
-            gran::io::TableWriter w(out.stream(), {"eps1", "Lstar", "Lstar_err", "rho", "rho_err", "found", "saturated"});
+            gran::io::TableWriter w(out.stream(), {"eps1", "Lstar", "Lstar_err", "rho", "rho_err", "found", "saturated",
+                                                   "Lonset", "Lonset_err", "onset_found", "plateau", "plateau_err"});
             for (const auto& r : rows) {
                 const auto& f = r.fit;
-                if (r.found) w.row({r.eps1, f.Lstar, f.Lstar_err, f.rho, f.rho_err, 1.0, r.saturated ? 1.0 : 0.0});
-                else w.row({r.eps1, 0.0, 0.0, 0.0, 0.0, 0.0, r.saturated ? 1.0 : 0.0});
+                const double sat = r.saturated ? 1.0 : 0.0;
+                const double onset = !f.onset_found ? 0.0 : f.onset_below ? -1.0 : 1.0;
+                if (r.found)
+                    w.row({r.eps1, f.Lstar, f.Lstar_err, f.rho, f.rho_err, 1.0, sat, f.Lonset, f.Lonset_err, onset,
+                           f.plateau, f.plateau_err});
+                else w.row({r.eps1, 0.0, 0.0, 0.0, 0.0, 0.0, sat, 0.0, 0.0, 0.0, 0.0, 0.0});
             }
             w.finish();
         }

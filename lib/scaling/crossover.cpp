@@ -12,7 +12,7 @@ namespace gran::scaling {
 namespace {
 
 struct LinearFit {
-    double a = 0, rho = 0, var_rho = 0, chi2 = 0;
+    double a = 0, rho = 0, var_rho = 0, var_a = 0, chi2 = 0;
 };
 
 /// Weighted least squares of v = a + rho z with z = max(b - u, 0), for a fixed break b.
@@ -38,6 +38,7 @@ LinearFit fit_at(const std::vector<double>& u, const std::vector<double>& v, con
     f.rho = (W * Wzv - Wz * Wv) / D;
     f.a = (Wzz * Wv - Wz * Wzv) / D;
     f.var_rho = W / D;
+    f.var_a = Wzz / D;
     for (std::size_t k = 0; k < u.size(); ++k) {
         const double r = v[k] - f.a - f.rho * std::max(b - u[k], 0.0);
         f.chi2 += w[k] * r * r;
@@ -47,17 +48,94 @@ LinearFit fit_at(const std::vector<double>& u, const std::vector<double>& v, con
 
 } // namespace
 
-Crossover fit_crossover(const Curve& curve)
+std::vector<Point> power_law_points(const Curve& curve, const PowerLawRange& range, bool has_level)
+{
+    std::vector<Point> pts;
+    for (const auto& p : curve.points) {
+        if (p.L < range.l_min || p.L > range.l_max) continue;
+        if (has_level && !range.keep_whole_cell && !p.mesh && p.level == 0) continue;
+        pts.push_back(p);
+    }
+    return pts;
+}
+
+PowerLaw fit_power_law(const Curve& curve, const PowerLawRange& range, bool has_level)
+{
+    const std::string name = "eps1 " + cli::format_number(curve.eps1);
+    const auto pts = power_law_points(curve, range, has_level);
+    if (pts.size() < 3)
+        throw Failure(name + ": a power-law fit needs at least 3 scales in range (got " + std::to_string(pts.size()) + ")");
+    // Weighted least squares of v = c − rho u, u = ln L, v = ln y, weight 1 / (yerr / y)².
+    double W = 0, Wu = 0, Wuu = 0, Wv = 0, Wuv = 0;
+    for (const auto& p : pts) {
+        if (!(p.y > 0) || !(p.yerr > 0)) throw Failure(name + ": a power-law fit needs positive values and errors");
+        const double u = std::log(p.L), v = std::log(p.y), s = p.yerr / p.y, w = 1 / (s * s);
+        W += w, Wu += w * u, Wuu += w * u * u, Wv += w * v, Wuv += w * u * v;
+    }
+    const double D = W * Wuu - Wu * Wu;
+    if (!(D > 0)) throw Failure(name + ": the scales in range do not span a range");
+    const double slope = (W * Wuv - Wu * Wv) / D, c = (Wuu * Wv - Wu * Wuv) / D;
+    PowerLaw f;
+    f.npoints = pts.size();
+    f.ndf = pts.size() - 2;
+    for (const auto& p : pts) {
+        const double s = p.yerr / p.y, r = (std::log(p.y) - c - slope * std::log(p.L)) / s;
+        f.chi2 += r * r;
+    }
+    const double scale = std::max(1.0, f.chi2 / static_cast<double>(f.ndf));
+    f.rho = -slope;
+    f.rho_err = std::sqrt(W / D * scale);
+    f.A = std::exp(c);
+    f.A_err = f.A * std::sqrt(Wuu / D * scale);
+    f.L_min = pts.front().L;
+    f.L_max = pts.back().L;
+    return f;
+}
+
+Onset plateau_onset(const Curve& curve, double plateau, double plateau_err, double fraction)
+{
+    if (!(fraction > 0) || !(plateau > 0)) throw Failure("the plateau onset needs a positive plateau and fraction");
+    const auto& p = curve.points;
+    const std::size_t n = p.size();
+    // shift: -1, 0, +1 standard errors of the curve (the plateau the other way).
+    auto onset = [&](double shift) {
+        const double ln_t = std::log((1 + fraction) * plateau) - shift * (plateau_err / plateau);
+        auto ln_y = [&](std::size_t k) { return std::log(p[k].y) + shift * (p[k].yerr / p[k].y); };
+        Onset o;
+        std::size_t k = 0;
+        while (k < n && ln_y(k) > ln_t) ++k;  // k: the first point inside the band
+        if (k == n) return o;                  // never inside
+        o.found = true;
+        if (k == 0) {
+            o.below = true;
+            o.L = p[0].L;
+            return o;
+        }
+        const double u0 = std::log(p[k - 1].L), u1 = std::log(p[k].L), v0 = ln_y(k - 1), v1 = ln_y(k);
+        o.L = std::exp(u0 + (u1 - u0) * (v0 - ln_t) / (v0 - v1));
+        return o;
+    };
+    Onset o = onset(0);
+    if (!o.found) return o;
+    const Onset up = onset(+1), down = onset(-1);
+    // Shifted up, the curve enters the band later; a shifted curve that never enters it
+    // reaches at least the largest L.
+    const double hi = up.found ? up.L : p[n - 1].L, lo = down.found ? down.L : p[0].L;
+    o.err = std::abs(hi - lo) / 2;
+    return o;
+}
+
+Crossover fit_crossover(const Curve& curve, double onset_fraction)
 {
     std::string end;
-    auto fit = try_fit_crossover(curve, &end);
+    auto fit = try_fit_crossover(curve, &end, onset_fraction);
     if (!fit)
         throw Failure("eps1 " + cli::format_number(curve.eps1) + ": no crossover inside the data (the best break is at the " +
                       end + " scale allowed)");
     return *fit;
 }
 
-std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end)
+std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end, double onset_fraction)
 {
     const std::string name = "eps1 " + cli::format_number(curve.eps1);
     const std::size_t n = curve.points.size();
@@ -115,17 +193,22 @@ std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end)
     const double scale = std::max(1.0, fit.chi2 / static_cast<double>(out.ndf));
     // Profile interval: where chi2(b) crosses chi2_min + scale, searched over [u_0, u_{n-1}].
     const double target = fit.chi2 + scale;
+    // The walk goes by an index, at most max_walk steps a side: stepping by repeated
+    // addition never ended when the step was below the rounding of b (scales that
+    // agree to 1e-13, issue 29), and the span to an end can be many grid steps long.
+    const long max_walk = 100000;
     auto crossing = [&](double dir) {
-        const double h = step;
+        const double stop = dir > 0 ? u[n - 1] : u[0], span = std::abs(stop - b);
+        const long steps = std::clamp(static_cast<long>(std::ceil(std::min(span / step, double(max_walk)))), 1L, max_walk);
+        const double h = span / static_cast<double>(steps);
         double prev_b = b, prev_c = fit.chi2;
-        for (double bb = b + dir * h;; bb += dir * h) {
-            const bool last = dir > 0 ? bb >= u[n - 1] : bb <= u[0];
-            if (last) bb = dir > 0 ? u[n - 1] : u[0];
-            double c = fit_at(u, v, w, bb).chi2;
+        for (long i = 1; i <= steps; ++i) {
+            const double bb = i == steps ? stop : b + dir * h * static_cast<double>(i);
+            const double c = fit_at(u, v, w, bb).chi2;
             if (c >= target) return prev_b + (bb - prev_b) * (target - prev_c) / (c - prev_c);
-            if (last) return bb;
             prev_b = bb, prev_c = c;
         }
+        return stop;
     };
     const double lo_b = crossing(-1), hi_b = crossing(+1);
     out.Lstar = std::exp(b);
@@ -133,6 +216,12 @@ std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end)
     out.rho = fit.rho;
     out.rho_err = std::sqrt(fit.var_rho * scale);
     out.plateau = std::exp(fit.a);
+    out.plateau_err = out.plateau * std::sqrt(fit.var_a * scale);
+    const Onset on = plateau_onset(curve, out.plateau, out.plateau_err, onset_fraction);
+    out.onset_found = on.found;
+    out.onset_below = on.below;
+    out.Lonset = on.L;
+    out.Lonset_err = on.err;
     return out;
 }
 
@@ -160,9 +249,33 @@ Saturation find_saturation(std::vector<CrossoverRow>& rows, std::size_t min_fit)
     k = std::max(k, min_fit);
     for (auto& r : rows) r.saturated = false;
     Saturation s;
+    // The onsets: the same weighted mean over the saturated curves, or the largest.
+    auto onset_mean = [&](std::size_t from) {
+        double w_sum = 0, wl = 0;
+        std::vector<double> L;
+        for (std::size_t i = from; i < m; ++i) {
+            if (!rows[i].found || !rows[i].fit.onset_found || rows[i].fit.onset_below) continue;
+            const double e = rows[i].fit.Lonset_err, w = e > 0 ? 1 / (e * e) : 1;
+            w_sum += w;
+            wl += w * rows[i].fit.Lonset;
+            L.push_back(rows[i].fit.Lonset);
+        }
+        if (L.empty()) return;
+        const double mean = wl / w_sum;
+        double ss = 0;
+        for (double x : L) ss += (x - mean) * (x - mean);
+        const double n = static_cast<double>(L.size());
+        s.Lsat_onset = mean;
+        s.Lsat_onset_err = std::max(L.size() > 1 ? std::sqrt(ss / (n - 1) / n) : 0.0, 1 / std::sqrt(w_sum));
+    };
     if (k >= m) { // nothing saturates (beyond the fit's minimum): the largest L* is a lower bound
         s.Lsat = top.Lstar;
         s.Lsat_err = top.Lstar_err;
+        for (const auto& r : rows)
+            if (r.found && r.fit.onset_found && !r.fit.onset_below && (!s.Lsat_onset || r.fit.Lonset > *s.Lsat_onset)) {
+                s.Lsat_onset = r.fit.Lonset;
+                s.Lsat_onset_err = r.fit.Lonset_err;
+            }
         s.max_eps = rows.back().eps1 + std::max(1.0, std::abs(rows.back().eps1));
         return s;
     }
@@ -188,6 +301,7 @@ Saturation find_saturation(std::vector<CrossoverRow>& rows, std::size_t min_fit)
         const double scatter = L.size() > 1 ? std::sqrt(ss / (n - 1) / n) : 0;
         s.Lsat_err = std::max(scatter, 1 / std::sqrt(sw));
     }
+    onset_mean(k);
     s.max_eps = k > 0 ? (rows[k - 1].eps1 + rows[k].eps1) / 2 : rows[k].eps1;
     s.saturated_from = rows[k].eps1;
     return s;
@@ -207,6 +321,7 @@ void write_saturation(std::ostream& out, const Saturation& s)
         text += '\n';
     };
     row("Lsat", s.Lsat, s.Lsat_err);
+    if (s.Lsat_onset) row("Lsat_onset", *s.Lsat_onset, *s.Lsat_onset_err);
     row("max_eps", s.max_eps, 0);
     if (s.saturated_from) row("saturated_from", *s.saturated_from, 0);
     row("nsaturated", static_cast<double>(s.saturated), 0);

@@ -142,3 +142,105 @@ TEST_CASE("saturation: the largest L* itself, or a missing crossover past it, sa
     std::vector<CrossoverRow> none{row(0.001, 0, 0)};
     CHECK_THROWS_AS(find_saturation(none), Failure);
 }
+
+TEST_CASE("plateau onset of a sharp break: where the power law comes within 1 + f of the plateau",
+          "[scaling][crossover][onset]")
+{
+    // y = (L/60)^-0.6 below 60, 1 above, on L = 1.1^k: the onset (1 + f) = (L/60)^-0.6 lies
+    // at 60 (1.1)^(-1/0.6) = 51.2 for f = 0.1, between two points of the power law
+    // (49.8 and 54.8), so the log-log interpolation is exact; before the break.
+    Curve c;
+    c.eps1 = 0.01;
+    for (int k = 0; k <= 60; ++k) {
+        Point p;
+        p.L = std::pow(1.1, k);
+        p.y = p.L < 60 ? std::pow(p.L / 60, -0.6) : 1.0;
+        p.yerr = 0.01 * p.y;
+        c.points.push_back(p);
+    }
+    for (double f : {0.1, 0.3}) {
+        const Crossover x = fit_crossover(c, f);
+        CHECK(x.Lstar == Approx(60).epsilon(1e-3));
+        CHECK(x.plateau == Approx(1).epsilon(1e-6));
+        REQUIRE(x.onset_found);
+        CHECK_FALSE(x.onset_below);
+        CHECK(x.Lonset == Approx(60 * std::pow(1 + f, -1 / 0.6)).epsilon(1e-4));
+        CHECK(x.Lonset < x.Lstar);
+        // Errors of 1 % and the plateau's the other way: the band edge moves by
+        // (0.01 + dP/P) / 0.6 in ln L either way.
+        CHECK(x.plateau_err > 0);
+        CHECK(x.Lonset_err == Approx(x.Lonset * (0.01 + x.plateau_err / x.plateau) / 0.6).epsilon(0.02));
+    }
+}
+
+TEST_CASE("plateau onset of a smooth crossover lies above the asymptotes' intersection", "[scaling][crossover][onset]")
+{
+    // y = L^-rho (1 + (L/L*)^2)^(rho/2), rho 0.6, L* = 20, on L = 2^(k/4) up to 2^10: against
+    // its fitted plateau P the onset solves y = 1.1 P; with the true plateau L*^-rho it
+    // would be L* / sqrt(1.1^(2/rho) - 1) = 1.64 L*.
+    const double rho = 0.6, Ls = 20;
+    auto y_of = [&](double L) { return std::pow(L, -rho) * std::pow(1 + (L / Ls) * (L / Ls), rho / 2); };
+    Curve c;
+    c.eps1 = 0.02;
+    for (int k = 0; k <= 40; ++k) {
+        Point p;
+        p.L = std::pow(2.0, k / 4.0);
+        p.y = y_of(p.L);
+        p.yerr = 0.002 * p.y;
+        c.points.push_back(p);
+    }
+    const Crossover x = fit_crossover(c);
+    CHECK(x.plateau == Approx(std::pow(Ls, -rho)).epsilon(0.03));
+    // Bisection on the exact curve for y = 1.1 P (y falls monotonically towards P).
+    double lo = 1, hi = 1024;
+    for (int it = 0; it < 100; ++it) {
+        const double mid = std::sqrt(lo * hi);
+        (y_of(mid) > 1.1 * x.plateau ? lo : hi) = mid;
+    }
+    REQUIRE(x.onset_found);
+    // The interpolation between points 2^(1/4) apart on a curved log-log line: within 1 %.
+    CHECK(x.Lonset == Approx(lo).epsilon(0.01));
+    CHECK(x.Lonset > x.Lstar);      // the fitted L* (25 here: the fit of a smooth curve)
+    CHECK(x.Lonset > 1.3 * Ls);
+    CHECK(Ls / std::sqrt(std::pow(1.1, 2 / rho) - 1) == Approx(1.64 * Ls).epsilon(0.01));
+}
+
+TEST_CASE("plateau onset: a curve still falling at its end has none, one inside the band from the start is below",
+          "[scaling][crossover][onset]")
+{
+    Curve c;
+    for (int k = 0; k < 8; ++k) c.points.push_back({std::pow(2.0, k), std::pow(2.0, -0.5 * k), 0.01, 0, false, 0});
+    // Against a plateau far below the curve's end: not reached.
+    Onset o = plateau_onset(c, 1e-3, 1e-5, 0.1);
+    CHECK_FALSE(o.found);
+    // Against a plateau at the first value: the whole curve lies within the band.
+    o = plateau_onset(c, 1.0, 0.01, 0.1);
+    CHECK(o.found);
+    CHECK(o.below);
+    CHECK(o.L == 1);
+    CHECK_THROWS_AS(plateau_onset(c, 1.0, 0.01, 0), Failure);
+}
+
+TEST_CASE("the error walk ends for scales that agree to rounding (issue 29: a loop without a bound)",
+          "[scaling][crossover]")
+{
+    // Scales L = exp(460 + k 5e-12): the scan's grid step (1.5e-11 / 2000) is below the
+    // rounding of ln L (ulp 5.7e-14), so b + step == b; the old walk added the step for ever.
+    // ln y = 1e10 max(460 + 1.25e-11 - ln L, 0): a break inside the data.
+    Curve c;
+    c.eps1 = 0.003;
+    for (int k = 0; k < 6; ++k) {
+        Point p;
+        const double u = 460 + k * 5e-12;
+        p.L = std::exp(u);
+        p.y = std::exp(1e10 * std::max(460 + 1.25e-11 - u, 0.0)) * (1 + 1e-3 * ((k * 7) % 3 - 1));
+        p.yerr = 0.01 * p.y;
+        c.points.push_back(p);
+    }
+    auto x = try_fit_crossover(c);
+    if (x) {
+        CHECK(std::isfinite(x->Lstar));
+        CHECK(std::isfinite(x->Lstar_err));
+        CHECK(x->Lstar_err >= 0);
+    }
+}
