@@ -206,4 +206,118 @@ void write_per_sample(std::ostream& out, const std::vector<io::Table>& tables, c
     w.finish();
 }
 
+WindowSpread window_spread(const std::vector<io::Table>& tables, std::size_t windows)
+{
+    if (windows < 2) throw UsageError("--windows must be at least 2");
+    if (tables.empty() || tables.size() % windows != 0)
+        throw UsageError("--windows " + std::to_string(windows) + ": " + std::to_string(tables.size()) +
+                         " tables are not a whole number of samples of that many windows");
+    WindowSpread w;
+    w.windows = windows;
+    w.samples = tables.size() / windows;
+    // The same checks as the ensemble mean (same columns and levels), over every table.
+    const EnsembleMean all = ensemble_mean(tables);
+    w.value_names = all.value_names;
+    w.level = all.level;
+    w.L = all.L;
+    w.W = all.W;
+    w.has_W = all.has_W;
+    const std::size_t nv = w.value_names.size(), nl = w.level.size();
+    std::vector<std::vector<double>> ss(nv, std::vector<double>(nl, 0.0)), lag(nv, std::vector<double>(nl, 0.0)),
+        dev2(nv, std::vector<double>(nl, 0.0));
+    const double K = static_cast<double>(windows);
+    for (std::size_t s = 0; s < w.samples; ++s) {
+        const std::vector<io::Table> mine(tables.begin() + static_cast<std::ptrdiff_t>(s * windows),
+                                          tables.begin() + static_cast<std::ptrdiff_t>((s + 1) * windows));
+        const EnsembleMean m = ensemble_mean(mine);
+        // m's value columns in w's order (a table may order its columns differently).
+        std::vector<std::size_t> at(nv);
+        for (std::size_t v = 0; v < nv; ++v)
+            at[v] = static_cast<std::size_t>(
+                std::find(m.value_names.begin(), m.value_names.end(), w.value_names[v]) - m.value_names.begin());
+        // The sample's table: level [W] L X..., the means over its windows.
+        io::Table t;
+        t.source = mine.front().source;
+        t.columns = {"level"};
+        if (m.has_W) t.columns.push_back("W");
+        t.columns.push_back("L");
+        for (const auto& v : w.value_names) t.columns.push_back(v);
+        for (std::size_t k = 0; k < nl; ++k) {
+            t.values.push_back(m.level[k]);
+            if (m.has_W) t.values.push_back(m.W[k]);
+            t.values.push_back(m.L[k]);
+            for (std::size_t v = 0; v < nv; ++v) t.values.push_back(m.mean[at[v]][k]);
+            t.row_line.push_back(k + 1);
+        }
+        t.header_line = 0;
+        w.per_sample.push_back(std::move(t));
+        // Each window's values, in the order given.
+        for (std::size_t v = 0; v < nv; ++v)
+            for (std::size_t k = 0; k < nl; ++k) {
+                const double level = m.level[k];
+                std::vector<double> x;
+                for (const auto& tab : mine) {
+                    const std::size_t cl = tab.column("level"), cv = tab.column(w.value_names[v]);
+                    for (std::size_t r = 0; r < tab.rows(); ++r)
+                        if (tab.at(r, cl) == level) x.push_back(tab.at(r, cv));
+                }
+                const double mu = m.mean[at[v]][k];
+                double sq = 0, lg = 0;
+                for (std::size_t i = 0; i < x.size(); ++i) {
+                    sq += (x[i] - mu) * (x[i] - mu);
+                    if (i + 1 < x.size()) lg += (x[i] - mu) * (x[i + 1] - mu);
+                }
+                ss[v][k] += sq / (K - 1);
+                dev2[v][k] += sq;
+                lag[v][k] += lg;
+            }
+    }
+    // The value columns of the per-sample tables are in the first table's order.
+    w.wsd.assign(nv, std::vector<double>(nl));
+    w.wrel.assign(nv, std::vector<double>(nl));
+    w.wlag1.assign(nv, std::vector<double>(nl));
+    for (std::size_t v = 0; v < nv; ++v)
+        for (std::size_t k = 0; k < nl; ++k) {
+            w.wsd[v][k] = std::sqrt(ss[v][k] / static_cast<double>(w.samples));
+            const double mean = all.mean[v][k];
+            w.wrel[v][k] = mean != 0 ? w.wsd[v][k] / std::abs(mean) : 0.0;
+            w.wlag1[v][k] = dev2[v][k] > 0 ? lag[v][k] / dev2[v][k] : 0.0;
+        }
+    return w;
+}
+
+void write_window_spread(std::ostream& out, const WindowSpread& w, const std::vector<Tag>& tags)
+{
+    std::vector<std::string> columns{"level"};
+    if (w.has_W) columns.push_back("W");
+    columns.push_back("L");
+    for (const auto& v : w.value_names) {
+        columns.push_back(v + "_wsd");
+        columns.push_back(v + "_wrel");
+        columns.push_back(v + "_wlag1");
+    }
+    columns.push_back("windows");
+    columns.push_back("samples");
+    check_tag_names(columns, tags);
+    for (const auto& t : tags) columns.push_back(t.name);
+    io::TableWriter out_w(out, columns);
+    std::vector<double> row;
+    for (std::size_t k = 0; k < w.level.size(); ++k) {
+        row.clear();
+        row.push_back(w.level[k]);
+        if (w.has_W) row.push_back(w.W[k]);
+        row.push_back(w.L[k]);
+        for (std::size_t v = 0; v < w.value_names.size(); ++v) {
+            row.push_back(w.wsd[v][k]);
+            row.push_back(w.wrel[v][k]);
+            row.push_back(w.wlag1[v][k]);
+        }
+        row.push_back(static_cast<double>(w.windows));
+        row.push_back(static_cast<double>(w.samples));
+        for (const auto& t : tags) row.push_back(t.value);
+        out_w.row(row);
+    }
+    out_w.finish();
+}
+
 } // namespace gran::scaling

@@ -45,4 +45,28 @@ void write_ensemble_mean(std::ostream& out, const EnsembleMean& m, const std::ve
 void write_per_sample(std::ostream& out, const std::vector<io::Table>& tables, const EnsembleMean& m,
                       const std::vector<Tag>& tags);
 
+/// Successive windows of each sample (gran-mean --windows K): the tables come as K
+/// consecutive tables per sample (sample 1's windows 1..K, then sample 2's, ...). Each
+/// sample's windows are averaged level by level into one table (the sample's value), and
+/// the window-to-window spread is measured per level and value column X:
+///   X_wsd: the pooled within-sample standard deviation between windows,
+///          sqrt(mean over samples of each sample's variance over its K windows (n - 1));
+///   X_wrel: X_wsd / the ensemble mean of X (the intermittency in time, relative);
+///   X_wlag1: the correlation of successive windows, sum over samples and window pairs of
+///          (x_k - m_s)(x_k+1 - m_s) over sum of (x_k - m_s)^2 (m_s the sample's mean; 0
+///          when every window is the same).
+/// Throws UsageError when the number of tables is not a multiple of K, K < 2.
+struct WindowSpread {
+    std::vector<io::Table> per_sample;           ///< one table per sample: the means of its windows
+    std::vector<std::string> value_names;
+    std::vector<double> level, W, L;
+    bool has_W = false;
+    std::vector<std::vector<double>> wsd, wrel, wlag1;  ///< [value][level]
+    std::size_t windows = 0, samples = 0;
+};
+WindowSpread window_spread(const std::vector<io::Table>& tables, std::size_t windows);
+
+/// Write "level [W] L X_wsd X_wrel X_wlag1 ... windows samples TAG..." rows.
+void write_window_spread(std::ostream& out, const WindowSpread& w, const std::vector<Tag>& tags);
+
 } // namespace gran::scaling

@@ -151,3 +151,55 @@ TEST_CASE("excluded curves are set apart, and bad values are rejected with their
     CHECK(default_value_column(table("# eps1 L y y_err\n")) == "y");
     CHECK_THROWS_AS(default_value_column(table("# eps1 L y y_err z z_err\n")), UsageError);
 }
+
+TEST_CASE("successive windows: averaged per sample, their spread and lag correlation by hand",
+          "[scaling][ensemble][windows]")
+{
+    // Two samples of three windows; level 0 only. Sample 1: div 1, 2, 3 (mean 2, variance 1,
+    // lag sum (-1)(0) + (0)(1) = 0, squares 2); sample 2: div 4, 4, 7 (mean 5, variance 3,
+    // lag (-1)(-1) + (-1)(2) = -1, squares 6).
+    auto t = [](double div, double shear, double L) {
+        return table("# level W L div shear\n0 10 " + std::to_string(L) + " " + std::to_string(div) + " " +
+                     std::to_string(shear) + "\n");
+    };
+    std::vector<io::Table> tabs{t(1, 5, 9), t(2, 5, 10), t(3, 5, 11), t(4, 1, 10), t(4, 2, 10), t(7, 3, 10)};
+    const WindowSpread w = window_spread(tabs, 3);
+    CHECK(w.samples == 2);
+    CHECK(w.windows == 3);
+    REQUIRE(w.per_sample.size() == 2);
+    REQUIRE(w.value_names == std::vector<std::string>{"div", "shear"});
+    // Pooled sd: sqrt((1 + 3) / 2); relative to the mean of all six windows (3.5).
+    CHECK(w.wsd[0][0] == Approx(std::sqrt(2.0)));
+    CHECK(w.wrel[0][0] == Approx(std::sqrt(2.0) / 3.5));
+    CHECK(w.wlag1[0][0] == Approx(-1.0 / 8));
+    // Shear: sample 1 constant (variance 0), sample 2: 1, 2, 3 (variance 1).
+    CHECK(w.wsd[1][0] == Approx(std::sqrt(0.5)));
+    // The ensemble over the two window-averaged samples: means 2 and 5.
+    const EnsembleMean m = ensemble_mean(w.per_sample);
+    CHECK(m.n == 2);
+    CHECK(m.mean[0][0] == Approx(3.5));
+    CHECK(m.err[0][0] == Approx(1.5)); // sd of (2, 5) = 2.12, over sqrt(2)
+    CHECK(m.L[0] == Approx(10));
+    std::ostringstream out;
+    write_window_spread(out, w, {{"eps1", 0.003}});
+    CHECK(out.str().rfind("# level W L div_wsd div_wrel div_wlag1 shear_wsd shear_wrel shear_wlag1 windows samples eps1\n0 10 10 ", 0) == 0);
+    CHECK_THROWS_AS(window_spread(tabs, 4), UsageError);
+    CHECK_THROWS_AS(window_spread(tabs, 1), UsageError);
+}
+
+TEST_CASE("independent windows have a lag correlation near zero, a drift near one", "[scaling][ensemble][windows]")
+{
+    Random rng(4);
+    std::vector<io::Table> noise, drift;
+    for (int s = 0; s < 50; ++s)
+        for (int k = 0; k < 8; ++k) {
+            noise.push_back(table("# level L div\n0 1 " + std::to_string(10 + rng.uniform(-1, 1)) + "\n"));
+            drift.push_back(table("# level L div\n0 1 " + std::to_string(10 + 0.5 * k + 0.01 * rng.uniform(-1, 1)) + "\n"));
+        }
+    const WindowSpread a = window_spread(noise, 8), b = window_spread(drift, 8);
+    // Uniform(-1, 1): sd 1/sqrt(3). The lag-1 estimate of independent values about their own
+    // mean is biased by -1/K (here -0.125) and scatters by about 1/sqrt(350).
+    CHECK(a.wsd[0][0] == Approx(1 / std::sqrt(3.0)).epsilon(0.08));
+    CHECK(a.wlag1[0][0] == Approx(-0.125).margin(0.12));
+    CHECK(b.wlag1[0][0] > 0.5);
+}
