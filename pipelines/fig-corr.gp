@@ -26,13 +26,14 @@ set xrange [0:rmax]
 plot exp(-1) w l dt 3 lc rgb '#555555' title '1/e', 0 w l lc rgb '#aaaaaa' notitle, \
      for [i=1:n] dir.'/corr-'.word(stages, i).'.txt' u 1:2:3 w yerrorlines pt 7 ps 0.4 lc palette frac frac(i) \
          title 'ε_1 = '.word(stages, i)
-set autoscale x
-set logscale xy
+# Linear in Δ, so that the critical stage Δ = 0 itself is shown.
+set xrange [-0.05:*]
+set yrange [0:*]
 set xlabel 'Δ = (ε_{cv} − ε_1) / ε_{cv}'
 set ylabel 'ξ / D_{max}'
 set key top right font ',8'
 set title 'correlation length (C = 1/e) against Δ' font ',10'
 plot dir.'/xi.txt' u ($3 == 1 ? $10 : NaN):1:2 w yerrorbars pt 7 ps 0.8 lc rgb '#8c2981' title 'ξ (error over samples)', \
      dir.'/xi.txt' u ($3 == 0 ? $10 : NaN):1 w p pt 8 ps 1.2 lc rgb '#8c2981' title 'lower bound (C > 1/e to L/2)', \
-     bin w l dt 2 lc rgb '#555555' title 'bin width'
+     bin w l dt 2 lc rgb '#555555' title 'bin width (map resolution)'
 unset multiplot

@@ -4,8 +4,9 @@
 #   fluct-S.txt  the same over gran-cg --subtract-mean tables
 #   null-S.txt   (optional, when null = 1) over gran-cg --subtract-mean --shuffle SEED tables
 # columns level W L div div_err shear shear_err n eps1 (gran-cg's default fields).
-# dmax: D_max, the length unit. A dotted line of slope -1 through each fluctuation curve's
-# finest coarse-grained point is the uncorrelated expectation (N ∝ L^2 independent cells).
+# dmax: D_max, the length unit. A grey dash-dotted line of slope -1 through the last
+# stage's finest coarse-grained fluctuation point is the uncorrelated expectation (the
+# mean of N ∝ L^2 independent values falls as L^-1).
 # Run: gnuplot -e "fmt='png'; out='fig-fluct.png'; dir='DIR'; stages='...'; dmax=3" \
 #              pipelines/common.gp pipelines/fig-fluct.gp
 if (!exists("null")) null = 0
@@ -20,13 +21,15 @@ set xlabel 'L / D_{max}'
 set key bottom left font ',8'
 frac(i) = n > 1 ? 0.85 * (i - 1) / (n - 1.0) : 0
 f(k) = dir.'/'.k.'-'.word(stages, i).'.txt'
-# Reference L^-1 through the fluctuation curve's level-1 point of the last stage.
+# Reference L^-1 through the finest coarse-grained level of the last stage's fluctuation.
 ref = dir.'/fluct-'.word(stages, n).'.txt'
-stats ref u ($1 == 1 ? $3 / dmax : NaN) nooutput
+stats ref u 1 nooutput
+kmax = STATS_max
+stats ref u ($1 == kmax ? $3 / dmax : NaN) nooutput
 x1 = STATS_max
-stats ref u ($1 == 1 ? $4 : NaN) nooutput
+stats ref u ($1 == kmax ? $4 : NaN) nooutput
 y1d = STATS_max
-stats ref u ($1 == 1 ? $6 : NaN) nooutput
+stats ref u ($1 == kmax ? $6 : NaN) nooutput
 y1s = STATS_max
 # The reshuffled fluctuation curves, drawn only with null = 1.
 null_div = null ? "for [i=1:n] f('null') u ($3/dmax):4 w l dt 3 lc palette frac frac(i) notitle," : ""
@@ -37,12 +40,12 @@ set title 'divergence: raw (filled) and fluctuation (open)' font ',10'
 plot for [i=1:n] f('raw') u ($3/dmax):4:5 w yerrorlines pt 7 ps 0.5 lc palette frac frac(i) title 'ε_1 = '.word(stages, i), \
      for [i=1:n] f('fluct') u ($3/dmax):4:5 w yerrorlines pt 6 ps 0.6 dt 2 lc palette frac frac(i) notitle, \
      @null_div \
-     (x > x1 ? y1d * x1 / x : NaN) w l lc rgb '#555555' dt 3 lw 1.5 title 'L^{-1} (uncorrelated)'
+     (x > 0.9 * x1 ? y1d * x1 / x : NaN) w l lc rgb '#777777' dt 4 lw 2.5 title 'L^{-1} (uncorrelated)'
 set ylabel '⟨δγ⟩(L)'
 set title 'shear: raw (filled) and fluctuation (open)' font ',10'
 plot for [i=1:n] f('raw') u ($3/dmax):6:7 w yerrorlines pt 7 ps 0.5 lc palette frac frac(i) notitle, \
      for [i=1:n] f('fluct') u ($3/dmax):6:7 w yerrorlines pt 6 ps 0.6 dt 2 lc palette frac frac(i) notitle, \
      @null_shear \
-     (x > x1 ? y1s * x1 / x : NaN) w l lc rgb '#555555' dt 3 lw 1.5 title 'L^{-1}', \
+     (x > 0.9 * x1 ? y1s * x1 / x : NaN) w l lc rgb '#777777' dt 4 lw 2.5 title 'L^{-1}', \
      NaN w lp pt 7 lc rgb 'black' title 'raw', NaN w lp pt 6 dt 2 lc rgb 'black' title 'fluctuation' @null_key
 unset multiplot
