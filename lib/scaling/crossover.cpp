@@ -199,8 +199,10 @@ std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end,
     const long max_walk = 100000;
     auto crossing = [&](double dir) {
         const double stop = dir > 0 ? u[n - 1] : u[0], span = std::abs(stop - b);
-        const long steps = std::clamp(static_cast<long>(std::ceil(std::min(span / step, double(max_walk)))), 1L, max_walk);
-        const double h = span / static_cast<double>(steps);
+        // The scan's step, unless the span needs more than max_walk of them.
+        const double need = std::ceil(span / step);
+        const long steps = need <= static_cast<double>(max_walk) ? std::max(1L, static_cast<long>(need)) : max_walk;
+        const double h = need <= static_cast<double>(max_walk) ? step : span / static_cast<double>(max_walk);
         double prev_b = b, prev_c = fit.chi2;
         for (long i = 1; i <= steps; ++i) {
             const double bb = i == steps ? stop : b + dir * h * static_cast<double>(i);
