@@ -187,7 +187,16 @@ void Tool::seed_option(std::uint64_t& target)
 
 void Tool::threads_option(int& target)
 {
-    option("threads", target, "T", "worker threads (results do not depend on T)");
+    // Bounded here for every tool: a thread each costs a stack, and 100 000 of them ended
+    // in SIGSEGV (OpenMP) or std::system_error (std::thread) instead of a message.
+    add("threads", "T", "worker threads (results do not depend on T; at most " + std::to_string(max_threads) + ")",
+        std::to_string(target), [&target](const std::string& s) {
+            const int v = parse_value<int>("threads", s);
+            if (v < 0) throw UsageError("--threads must not be negative (got " + s + ")");
+            if (v > max_threads)
+                throw UsageError("--threads must be at most " + std::to_string(max_threads) + " (got " + s + ")");
+            target = v;
+        });
 }
 
 void Tool::positional(const std::string& name, std::string& target, bool is_input)

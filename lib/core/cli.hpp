@@ -14,6 +14,9 @@ namespace gran::cli {
 /// Shortest round-trip text of a double, for help texts and messages.
 std::string format_number(double v);
 
+/// The most worker threads any tool accepts (--threads above it is a usage error).
+inline constexpr int max_threads = 1024;
+
 class Tool {
 public:
     /// name: the program name; args: the part of the usage line after the name;
@@ -54,7 +57,7 @@ public:
     /// Shared spellings, declared once here so every tool agrees.
     void output_option(std::string& target);   // -o, --output FILE
     void seed_option(std::uint64_t& target);   // --seed S
-    void threads_option(int& target);          // --threads T
+    void threads_option(int& target);          // --threads T, 0 <= T <= max_threads
 
     /// One positional argument. When it is an input and is left at "-" while
     /// standard input is a terminal, the tool stops with a usage error instead of hanging.
