@@ -9,7 +9,7 @@
 namespace gran::io {
 
 namespace {
-constexpr std::size_t binary_sniff_bytes = 1 << 20, max_input_bytes = std::size_t{1} << 30;
+constexpr std::size_t binary_sniff_bytes = 1 << 20;
 } // namespace
 
 std::string read_all(const std::string& path)
@@ -31,7 +31,7 @@ std::string read_all(const std::string& path)
             break;
         if (data.size() > max_input_bytes) {
             if (!is_stdin) std::fclose(f);
-            throw InputError(path, 0, "input is larger than 1 GiB (no input of these tools is that large)");
+            throw InputError(path, 0, input_too_large_message);
         }
     }
     bool failed = std::ferror(f);

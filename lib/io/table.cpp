@@ -92,6 +92,8 @@ Table parse_table(std::string_view text, const std::string& source)
         std::string_view line = text.substr(pos, end - pos);
         pos = end + 1;
         ++line_no;
+        if (line.size() > max_line_bytes) throw InputError(source, line_no, line_too_long_message);
+        if (line.find('\0') != std::string_view::npos) throw InputError(source, line_no, nul_byte_message);
         split_words(line, words);
         if (words.empty()) continue;
         if (words[0][0] == '#') {

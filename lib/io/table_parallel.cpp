@@ -153,38 +153,14 @@ Table parse_table_parallel(std::string_view text, const std::string& source, int
     return t;
 }
 
-namespace {
-
-/// Where to cut pending so that the cut starts a data line preceded by a data line
-/// (no block of comment lines is separated from its rows), at a position after
-/// `after`; 0 when there is none.
-std::size_t safe_cut(const std::string& pending, std::size_t after)
-{
-    auto is_data = [](std::string_view line) { return !blank(line) && !comment(line); };
-    const std::string_view text(pending);
-    std::size_t e = text.rfind('\n');
-    // Walk back over complete lines: L = [s, e) and the line before it, P = [ps, s - 1).
-    while (e != std::string_view::npos && e > after) {
-        const std::size_t nl = e == 0 ? std::string_view::npos : text.rfind('\n', e - 1);
-        if (nl == std::string_view::npos) return 0;
-        const std::size_t s = nl + 1;
-        const std::size_t pnl = nl == 0 ? std::string_view::npos : text.rfind('\n', nl - 1);
-        const std::size_t ps = pnl == std::string_view::npos ? 0 : pnl + 1;
-        if (s <= after) return 0;
-        if (is_data(text.substr(s, e - s)) && is_data(text.substr(ps, nl - ps))) return s;
-        e = nl;
-    }
-    return 0;
-}
-
-} // namespace
-
 Table read_table_parallel(const std::string& path, int threads)
 {
     const int nt = std::min(thread_count(threads), 64);
     if (nt <= 1) return read_table(path);
     // Streamed: chunks of rows are handed to parsing threads while the rest is still
-    // being read, so parsing overlaps with the program writing into the pipe.
+    // being read, so parsing overlaps with the program writing into the pipe. Every byte
+    // is looked at once, as it arrives (lines, NUL bytes, the line and size limits, the
+    // places a chunk may be cut), so the reading is linear in the input.
     const bool is_stdin = path == "-";
     std::FILE* f = is_stdin ? stdin : std::fopen(path.c_str(), "rb");
     if (!f) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
@@ -195,8 +171,13 @@ Table read_table_parallel(const std::string& path, int threads)
     };
     std::vector<Task> tasks;
     std::string pending, prefix;
-    bool have_prefix = false;
+    bool have_prefix = false, prefix_done = false;
     std::size_t prefix_lines = 0, next_line = 1;
+    // Offsets are into the whole input; pending holds [consumed, consumed + pending.size()).
+    std::size_t consumed = 0, scanned = 0, line_start = 0, line_no = 1, read_bytes = 0;
+    std::size_t cut_candidate = 0; ///< start of the latest complete data line after a data line
+    bool line_is_data = false, prev_data = false, line_marked = false;
+    std::optional<InputError> stream_error; ///< a NUL byte, an overlong line, too large an input
     auto launch = [&](std::string chunk) {
         const bool with_prefix = !tasks.empty();
         const std::size_t lines = static_cast<std::size_t>(std::count(chunk.begin(), chunk.end(), '\n'));
@@ -208,40 +189,94 @@ Table read_table_parallel(const std::string& path, int threads)
     };
     std::vector<char> buf(1 << 16);
     std::size_t got;
-    while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
-        pending.append(buf.data(), got);
-        if (!have_prefix) {
-            // The prefix ends where the first complete data line starts.
-            std::size_t pos = 0, next;
-            std::size_t lines = 0;
-            while (pos < pending.size()) {
-                if (pending.find('\n', pos) == std::string::npos) break;
-                std::string_view line = line_at(pending, pos, next);
-                if (!blank(line) && !comment(line)) {
-                    prefix = pending.substr(0, pos);
-                    prefix_lines = lines;
-                    have_prefix = prefix_lines > 0;
-                    break;
-                }
-                pos = next;
-                ++lines;
-            }
-            if (!have_prefix && pos < pending.size() && pending.find('\n', pos) != std::string::npos) break; // data before any header: let parse_table say so
+    bool stop = false;
+    while (!stop && (got = std::fread(buf.data(), 1, buf.size(), f)) > 0) {
+        read_bytes += got;
+        if (read_bytes > max_input_bytes) {
+            stream_error.emplace(path, 0, input_too_large_message);
+            break;
         }
-        if (have_prefix && pending.size() >= min_chunk_bytes) {
-            const std::size_t cut = safe_cut(pending, tasks.empty() ? prefix.size() : 0);
-            if (cut > 0) {
-                launch(pending.substr(0, cut));
-                pending.erase(0, cut);
+        pending.append(buf.data(), got);
+        const std::size_t end = consumed + pending.size();
+        for (std::size_t k = scanned; k < end; ++k) {
+            const char c = pending[k - consumed];
+            if (c == '\0') {
+                stream_error.emplace(path, line_no, nul_byte_message);
+                break;
             }
+            if (!line_marked && c != ' ' && c != '\t' && c != '\r' && c != '\n') {
+                line_marked = true;
+                line_is_data = c != '#';
+            }
+            if (c != '\n') continue;
+            if (k - line_start > max_line_bytes) {
+                stream_error.emplace(path, line_no, line_too_long_message);
+                break;
+            }
+            // The complete line [line_start, k), number line_no.
+            if (!prefix_done) {
+                if (line_is_data) {
+                    // The prefix ends where the first data line starts.
+                    prefix = pending.substr(0, line_start - consumed);
+                    prefix_lines = line_no - 1;
+                    have_prefix = prefix_lines > 0;
+                    prefix_done = true;
+                    if (!have_prefix) stop = true; // data before any header: let parse_table say so
+                }
+            } else if (line_is_data && prev_data) {
+                cut_candidate = line_start;
+            }
+            prev_data = line_is_data;
+            line_is_data = line_marked = false;
+            line_start = k + 1;
+            ++line_no;
+            if (stop) break;
+        }
+        if (stream_error || stop) break;
+        scanned = end;
+        if (end - line_start > max_line_bytes) {
+            stream_error.emplace(path, line_no, line_too_long_message);
+            break;
+        }
+        // A cut starts a data line preceded by a data line (no block of comment lines is
+        // separated from its rows), after the prefix for the first chunk.
+        if (have_prefix && pending.size() >= min_chunk_bytes && cut_candidate > consumed &&
+            (!tasks.empty() || cut_candidate - consumed > prefix.size())) {
+            const std::size_t cut = cut_candidate - consumed;
+            launch(pending.substr(0, cut));
+            pending.erase(0, cut);
+            consumed += cut;
         }
     }
-    // Read the rest (when stopped early) so that errors are reported for the whole input.
-    while ((got = std::fread(buf.data(), 1, buf.size(), f)) > 0) pending.append(buf.data(), got);
-    const bool failed = std::ferror(f);
+    const bool failed = !stream_error && !stop && std::ferror(f);
     const int err = errno;
     if (!is_stdin) std::fclose(f);
     if (failed) throw InputError(path, 0, std::string("read error: ") + std::strerror(err));
+    if (stop) {
+        // The complete lines read so far hold the data line before any header.
+        pending.resize(line_start - consumed);
+        return parse_table(pending, path);
+    }
+    if (stream_error) {
+        // Errors on the lines before it come first, as parse_table would report them: the
+        // complete lines before the bad one are parsed (an error at line 0, such as an empty
+        // table, is not one of them).
+        pending.resize(std::min(pending.size(), line_start - consumed));
+        if (!tasks.empty() || !pending.empty()) {
+            if (!pending.empty()) launch(std::move(pending));
+            for (auto& t : tasks) {
+                const std::size_t shift = t.first_line - (prefix_lines + 1);
+                try {
+                    t.result.get();
+                } catch (const InputError& e) {
+                    if (e.line == 0) continue;
+                    const std::size_t line = (t.with_prefix && e.line > prefix_lines) ? e.line + shift : e.line;
+                    throw InputError(e.file, line, e.what());
+                }
+            }
+        }
+        throw *stream_error;
+    }
     if (tasks.empty()) return parse_table(pending, path);
     if (!pending.empty()) launch(std::move(pending));
 

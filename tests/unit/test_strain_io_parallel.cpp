@@ -133,3 +133,58 @@ TEST_CASE("the streamed table reader gives exactly read_table's result and error
     REQUIRE(error_line([&] { io::read_table_parallel(headless, 2); }) == 1);
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("both table readers refuse NUL bytes and overlong lines at their line, after earlier errors",
+          "[strain][io]")
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("gran-test-hostile-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    auto write = [&](const std::string& name, const std::string& text) {
+        const auto p = (dir / name).string();
+        std::ofstream(p, std::ios::binary) << text;
+        return p;
+    };
+    auto message = [](const std::function<void()>& f) -> std::string {
+        try {
+            f();
+        } catch (const InputError& e) {
+            return e.located();
+        }
+        return "";
+    };
+    const std::string text = big_table(80000, 10, true);
+    // The line numbers of positions in text (1-based), counted independently of the readers.
+    auto line_of = [&](std::size_t pos) { return 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'); };
+    const std::size_t late = text.rfind('\n', text.size() - 4000) + 1, early = text.find('\n', text.size() / 5) + 1;
+    struct Case { std::string name, text; std::size_t line; const char* what; };
+    std::string nul = text, ragged_then_nul = text, long_line = text, zeros(3 << 20, '\0');
+    nul.insert(late + 3, 1, '\0');
+    ragged_then_nul.insert(late + 3, 1, '\0');
+    ragged_then_nul.insert(early, "1 2 3 4\n");
+    long_line.insert(late, std::string(std::size_t{1} << 21, '7'));
+    const std::vector<Case> cases{
+        {"nul.txt", nul, static_cast<std::size_t>(line_of(late)), "NUL byte"},
+        {"ragged-then-nul.txt", ragged_then_nul, static_cast<std::size_t>(line_of(early)), "expected 3 columns"},
+        {"long.txt", long_line, static_cast<std::size_t>(line_of(late)), "line longer than 1 MiB"},
+        {"zeros.txt", zeros, 1, "NUL byte"},
+        {"header-zeros.txt", "# a b c\n1 2 3\n" + zeros, 3, "NUL byte"},
+        {"no-newline.txt", "# a b c\n" + std::string(3 << 20, '1'), 2, "line longer than 1 MiB"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.name);
+        const auto p = write(c.name, c.text);
+        const std::string want = p + ":" + std::to_string(c.line) + ": ";
+        const std::string serial = message([&] { io::read_table(p); });
+        REQUIRE(serial.compare(0, want.size(), want) == 0);
+        REQUIRE(serial.find(c.what) != std::string::npos);
+        for (int threads : {2, 5}) REQUIRE(message([&] { io::read_table_parallel(p, threads); }) == serial);
+    }
+    // An endless source ends at its first NUL byte.
+    REQUIRE(message([] { io::read_table_parallel("/dev/zero", 2); }) == "/dev/zero:1: NUL byte (binary data, not a text table)");
+    // Many comment lines before the data (the prefix was rescanned on every read): same table.
+    std::string comments;
+    for (int k = 0; k < 200000; ++k) comments += "# note " + std::to_string(k) + "\n";
+    const auto p = write("comments.txt", comments + big_table(40000, 11, false));
+    require_same(io::read_table_parallel(p, 2), io::read_table(p));
+    std::filesystem::remove_all(dir);
+}
