@@ -141,10 +141,42 @@ void make_dir(const std::string& dir)
     if (ec) throw Failure(dir + ": cannot create directory: " + ec.message());
 }
 
+/// c with its grains in id order. The engine's sums run in array order, and a chaotic
+/// packing amplifies their last bits: the same packing with its rows in another order
+/// (LAMMPS writes them in processor order) ended at tau 1.890 instead of 1.929 at
+/// eps1 = 0.006. Sorted, the run depends on the packing only; an input already in id
+/// order (every gran-prepare output) is used as it is, so its run is unchanged.
+io::Configuration sorted_by_id(const io::Configuration& c)
+{
+    const std::size_t n = c.size();
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.id[a] < c.id[b]; });
+    io::Configuration s = c;
+    auto permute = [&](auto& dst, const auto& src) {
+        if (src.size() != n) return; // an absent optional column (velocities)
+        for (std::size_t i = 0; i < n; ++i) dst[i] = src[order[i]];
+    };
+    permute(s.id, c.id);
+    permute(s.type, c.type);
+    permute(s.x, c.x);
+    permute(s.y, c.y);
+    permute(s.radius, c.radius);
+    permute(s.ix, c.ix);
+    permute(s.iy, c.iy);
+    permute(s.vx, c.vx);
+    permute(s.vy, c.vy);
+    permute(s.omega, c.omega);
+    return s;
+}
+
 } // namespace
 
-void BiaxialRun::start(const io::Configuration& c, const BiaxialPhysics& ph)
+void BiaxialRun::start(const io::Configuration& input, const BiaxialPhysics& ph)
 {
+    const bool in_id_order = std::is_sorted(input.id.begin(), input.id.end());
+    const io::Configuration sorted = in_id_order ? io::Configuration{} : sorted_by_id(input);
+    const io::Configuration& c = in_id_order ? input : sorted;
     Params p;
     p.mu = ph.mu.value_or(1.0);
     p.zeta = ph.zeta.value_or(p.zeta);

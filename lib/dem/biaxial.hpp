@@ -56,7 +56,8 @@ public:
     System sys;
     BiaxialState st;
 
-    /// Fresh start from a configuration (its reference box is the strain origin).
+    /// Fresh start from a configuration (its reference box is the strain origin); grains are
+    /// taken in id order whatever the order of the rows, so the run depends on the packing only.
     void start(const io::Configuration& c, const BiaxialPhysics& physics);
     /// Continue from a checkpoint file; throws UsageError if a set physics field conflicts.
     void resume(const std::string& path, const BiaxialPhysics& physics);
