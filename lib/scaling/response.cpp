@@ -20,7 +20,15 @@ ResponseCurve read_response(const io::Table& t)
     ResponseCurve c;
     c.source = t.source;
     const std::size_t ce = t.column("eps1"), cv = t.column("epsv"), ct = t.column("tau");
-    for (std::size_t r = 0; r < t.rows(); ++r) {
+    // Rows in eps1 order whatever their order in the file (a curve put together from parts,
+    // or sorted by another column): the default bin is the median eps1 step, and each bin
+    // takes its first row, so the file order changed eps_cv (0.00230 instead of 0.00298 on
+    // shuffled rows). Ties are broken by epsv, then tau, so that no order is left to the file.
+    std::vector<std::size_t> order(t.rows());
+    for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
+    auto key = [&](std::size_t r) { return std::array<double, 3>{t.at(r, ce), t.at(r, cv), t.at(r, ct)}; };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    for (std::size_t r : order) {
         c.eps1.push_back(t.at(r, ce));
         c.epsv.push_back(t.at(r, cv));
         c.tau.push_back(t.at(r, ct));

@@ -17,7 +17,8 @@ struct ResponseCurve {
     std::vector<double> eps1, epsv, tau;
 };
 
-/// Read a curve table (columns eps1, epsv, tau; others ignored). Throws InputError.
+/// Read a curve table (columns eps1, epsv, tau; others ignored), its rows sorted by eps1
+/// (then epsv, tau), so the result does not depend on their order. Throws InputError.
 ResponseCurve read_response(const io::Table& t);
 
 /// The samples on one eps1 grid: rows binned by round(eps1 / bin) (the first row of a
