@@ -33,7 +33,8 @@ int main(int argc, char** argv)
     tool.output_file_option("checkpoint", checkpoint, "FILE", "rolling full-state checkpoint (atomic; also at the end and on SIGINT/SIGTERM)");
     tool.option("checkpoint-every", ckpt_every, "EPS", "a checkpoint each time eps1 crosses a multiple of EPS", false);
     tool.option("keep-checkpoints", keep, "DIR", "also keep every checkpoint in DIR, listed in DIR/index.txt");
-    tool.option("resume", resume, "CKPT", "continue the run saved in CKPT (physics options come from it)");
+    tool.input_file_option("resume", resume, "CKPT", "continue the run saved in CKPT (physics options come from it)",
+                           "checkpoint");
     tool.threads_option(threads);
     tool.option("integrator", integrator, "NAME", "gear (3rd-order predictor-corrector) or verlet [gear]");
     tool.option("dt-factor", dtf, "C", "time step dt = C sqrt(m_min / k_n) [0.1 gear, 0.3 verlet: see bench/results/accuracy.txt]");
@@ -98,6 +99,7 @@ int main(int argc, char** argv)
         out.checkpoint_path = checkpoint;
         out.checkpoint_every = ckpt_every;
         out.keep_dir = keep;
+        gran::dem::check_outputs(out, resume.empty() ? input : "-", resume);
         // Output folders before any work (the files were checked by the cli layer).
         for (const auto& dir : {keep, out.snap_text.empty() ? std::string() : snap_dir})
             if (!dir.empty()) gran::check_folder_creatable(dir);

@@ -66,7 +66,6 @@ int main(int argc, char** argv)
         gran::io::Output out(output);
         gran::strain::write_scale_table(out.stream(), rows, fields, tris.box, shuffle_seed ? &*shuffle_seed : nullptr,
                                         shuffles);
-        if (map_out) map_out->commit();
-        out.commit();
+        gran::io::commit_all({map_out ? &*map_out : nullptr, &out}); // both complete before either is in place
     });
 }

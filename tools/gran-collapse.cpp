@@ -56,7 +56,7 @@ int main(int argc, char** argv)
     tool.output_option(output);
     tool.output_file_option("collapsed", collapsed, "FILE", "write the collapsed points 'eps1 delta x y yerr used'");
     tool.option("bootstrap", bootstrap, "N", "bootstrap replicates over samples (needs --samples)");
-    tool.option("samples", samples, "FILE", "per-sample long table (gran-mean --per-sample, joined with cat)");
+    tool.input_file_option("samples", samples, "FILE", "per-sample long table (gran-mean --per-sample, joined with cat)");
     tool.flag("strict", strict, "exit 1 when an exponent is not determined by the data");
     tool.seed_option(seed);
     tool.threads_option(settings.threads);
@@ -148,8 +148,7 @@ int main(int argc, char** argv)
         if (!collapsed.empty()) {
             c.emplace(collapsed);
             sc::write_collapsed(c->stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));
-            c->commit();
         }
-        out.commit();
+        gran::io::commit_all({&out, c ? &*c : nullptr});
     });
 }

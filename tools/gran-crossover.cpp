@@ -33,7 +33,7 @@ int main(int argc, char** argv)
     tool.option("exclude-eps", exclude, "LIST", "leave out the curves at these eps1 (comma-separated)");
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E", false);
     tool.flag("allow-none", allow_none, "a curve without a crossover gets found = 0 instead of stopping");
-    tool.option("saturation", saturation, "FILE", "write '# param value err' rows Lsat max_eps saturated_from nsaturated");
+    tool.output_file_option("saturation", saturation, "FILE", "write '# param value err' rows Lsat max_eps saturated_from nsaturated");
     tool.option("min-fit", min_fit, "N", "curves always kept unsaturated");
     tool.positional("table", input);
     tool.epilog("Reads:  eps1 L COLUMN COLUMN_err (other columns ignored)\n"
@@ -67,10 +67,11 @@ int main(int argc, char** argv)
         if (!any && !saturation.empty()) throw gran::Failure("no curve has a crossover: no saturation length");
         std::optional<gran::scaling::Saturation> sat;
         if (any) sat = gran::scaling::find_saturation(rows, static_cast<std::size_t>(min_fit));
+        // Both outputs are complete before either is renamed into place.
+        std::optional<gran::io::Output> s;
         if (!saturation.empty()) {
-            gran::io::Output s(saturation);
-            gran::scaling::write_saturation(s.stream(), *sat);
-            s.commit();
+            s.emplace(saturation);
+            gran::scaling::write_saturation(s->stream(), *sat);
         }
         gran::io::Output out(output);
         {
@@ -82,6 +83,6 @@ int main(int argc, char** argv)
             }
             w.finish();
         }
-        out.commit();
+        gran::io::commit_all({s ? &*s : nullptr, &out});
     });
 }

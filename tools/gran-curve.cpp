@@ -1,4 +1,6 @@
 // gran-curve: the ensemble mean of gran-biaxial curves, and eps_cv, eps_peak, tau_peak on it.
+#include <optional>
+
 #include "core/cli.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
@@ -22,7 +24,7 @@ int main(int argc, char** argv)
     double bin = 0;
     long min_bootstrap = 5;
     tool.output_option(output);
-    tool.option("mean", mean_file, "FILE", "write the mean curve 'eps1 epsv epsv_err tau tau_err n'");
+    tool.output_file_option("mean", mean_file, "FILE", "write the mean curve 'eps1 epsv epsv_err tau tau_err n'");
     tool.option("bin", bin, "DE", "eps1 bin width [the median eps1 step of the first curve]", false);
     tool.option("smooth", settings.smooth, "H", "half width in eps1 of the running mean before the maxima");
     tool.option("bootstrap", settings.bootstrap, "N", "bootstrap replicates over samples");
@@ -42,13 +44,14 @@ int main(int argc, char** argv)
         for (const auto& path : inputs) curves.push_back(gran::scaling::read_response(gran::io::read_table(path)));
         const auto ensemble = gran::scaling::bin_responses(curves, bin);
         const auto peaks = gran::scaling::measure_peaks(ensemble, settings);
+        // Both outputs are complete before either is renamed into place.
+        std::optional<gran::io::Output> m;
         if (!mean_file.empty()) {
-            gran::io::Output m(mean_file);
-            gran::scaling::write_mean_response(m.stream(), gran::scaling::mean_response(ensemble));
-            m.commit();
+            m.emplace(mean_file);
+            gran::scaling::write_mean_response(m->stream(), gran::scaling::mean_response(ensemble));
         }
         gran::io::Output out(output);
         gran::scaling::write_peaks(out.stream(), peaks, settings);
-        out.commit();
+        gran::io::commit_all({m ? &*m : nullptr, &out});
     });
 }

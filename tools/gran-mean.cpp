@@ -1,4 +1,6 @@
 // gran-mean: ensemble mean and standard error of scale tables, level by level.
+#include <optional>
+
 #include "core/cli.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
@@ -35,11 +37,12 @@ int main(int argc, char** argv)
         const auto mean = gran::scaling::ensemble_mean(tables);
         gran::io::Output out(output);
         gran::scaling::write_ensemble_mean(out.stream(), mean, tags);
+        // Both outputs are complete before either is renamed into place.
+        std::optional<gran::io::Output> samples;
         if (!per_sample.empty()) {
-            gran::io::Output samples(per_sample);
-            gran::scaling::write_per_sample(samples.stream(), tables, mean, tags);
-            samples.commit();
+            samples.emplace(per_sample);
+            gran::scaling::write_per_sample(samples->stream(), tables, mean, tags);
         }
-        out.commit();
+        gran::io::commit_all({&out, samples ? &*samples : nullptr});
     });
 }

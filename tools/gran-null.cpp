@@ -1,5 +1,7 @@
 // gran-null: the null test as a number, measured / reshuffled per level with a
 // bootstrap error over samples.
+#include <optional>
+
 #include "core/cli.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
@@ -26,7 +28,7 @@ int main(int argc, char** argv)
     tool.option("null", reshuffled, "FILE", "a reshuffled table (once per sample, in the order of MEASURED)");
     tool.option("bootstrap", replicates, "B", "bootstrap replicates");
     tool.option("tag", tag_texts, "NAME=VALUE", "add a constant column NAME (for example eps1=0.003)");
-    tool.option("summary", summary, "FILE", "write 'key value err' lines per field to FILE");
+    tool.output_file_option("summary", summary, "FILE", "write 'key value err' lines per field to FILE");
     tool.option("length-unit", unit, "D", "lengths in --summary in units of D (for example D_max)", false);
     tool.positionals("measured", measured, 1);
     tool.epilog("Reads:  level [W] L [ncells] FIELD...   (both kinds of table)\n"
@@ -46,11 +48,12 @@ int main(int argc, char** argv)
         const auto r = gran::scaling::null_ratio(a, b, replicates, seed);
         gran::io::Output out(output);
         gran::scaling::write_null_ratio(out.stream(), r, tags);
+        // Both outputs are complete before either is renamed into place.
+        std::optional<gran::io::Output> s;
         if (!summary.empty()) {
-            gran::io::Output s(summary);
-            gran::scaling::write_null_summary(s.stream(), r, unit);
-            s.commit();
+            s.emplace(summary);
+            gran::scaling::write_null_summary(s->stream(), r, unit);
         }
-        out.commit();
+        gran::io::commit_all({&out, s ? &*s : nullptr});
     });
 }

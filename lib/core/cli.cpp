@@ -50,30 +50,13 @@ template <class T> T parse_value(const std::string& option, const std::string& t
 
 std::string long_name(const std::string& names) { return names.substr(0, names.find(',')); }
 
-/// The output options before any work: two of them naming one file would overwrite
-/// each other (a usage error); a missing or unwritable folder is an error now, not
-/// after a long run.
-void check_outputs(const std::vector<std::pair<std::string, std::string*>>& outputs)
+/// The output options before any work: one naming an input or another output is a
+/// usage error (paths.hpp); a missing or unwritable folder is an error now, not after a
+/// long run.
+void check_outputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs)
 {
-    auto same_file = [](const std::string& a, const std::string& b) {
-        if (a == b) return true;
-        namespace fs = std::filesystem;
-        std::error_code e1, e2, e3, e4;
-        // weakly_canonical leaves a relative path to a missing file relative: absolute first.
-        const auto ca = fs::weakly_canonical(fs::absolute(a, e1), e2), cb = fs::weakly_canonical(fs::absolute(b, e3), e4);
-        return !e1 && !e2 && !e3 && !e4 && ca == cb;
-    };
-    for (std::size_t k = 0; k < outputs.size(); ++k) {
-        const std::string& path = *outputs[k].second;
-        if (path.empty() || path == "-") continue;
-        for (std::size_t m = 0; m < k; ++m) {
-            const std::string& other = *outputs[m].second;
-            if (!other.empty() && other != "-" && same_file(path, other))
-                throw UsageError("--" + outputs[m].first + " and --" + outputs[k].first + " name the same file '" +
-                                 path + "'");
-        }
-    }
-    for (const auto& [name, path] : outputs) check_writable(*path);
+    check_distinct_files(inputs, outputs);
+    for (const auto& out : outputs) check_writable(out.path);
 }
 
 } // namespace
@@ -96,6 +79,11 @@ struct Tool::Impl {
     std::vector<std::string> examples;
     std::string epilog;
     std::vector<std::pair<std::string, std::string*>> outputs; ///< long option name, target
+    struct InputOption {
+        std::string name, rewritable_by;
+        std::string* target;
+    };
+    std::vector<InputOption> inputs; ///< options naming an input file
 };
 
 Tool::Tool(std::string name, std::string args, std::string description)
@@ -173,6 +161,13 @@ void Tool::output_file_option(const std::string& names, std::string& target, con
 {
     option(names, target, value_name, help);
     m_impl->outputs.emplace_back(long_name(names), &target);
+}
+
+void Tool::input_file_option(const std::string& names, std::string& target, const std::string& value_name,
+                             const std::string& help, const std::string& rewritable_by)
+{
+    option(names, target, value_name, help);
+    m_impl->inputs.push_back({long_name(names), rewritable_by, &target});
 }
 
 void Tool::output_option(std::string& target)
@@ -346,7 +341,17 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body)
         if (k < args.size()) throw UsageError("unexpected argument '" + args[k] + "'");
         if (reads_stdin && isatty(STDIN_FILENO))
             throw UsageError("no input file given and standard input is a terminal");
-        check_outputs(m_impl->outputs);
+        std::vector<NamedPath> inputs, outputs;
+        for (const auto& p : m_impl->positionals) {
+            if (!p.is_input) continue;
+            if (p.single) inputs.push_back({"", *p.single});
+            else
+                for (const auto& a : *p.many) inputs.push_back({"", a});
+        }
+        for (const auto& in : m_impl->inputs)
+            inputs.push_back({"--" + in.name, *in.target, in.rewritable_by.empty() ? "" : "--" + in.rewritable_by});
+        for (const auto& [name, path] : m_impl->outputs) outputs.push_back({"--" + name, *path});
+        check_outputs(inputs, outputs);
 
         body();
         progress_done();

@@ -49,10 +49,16 @@ public:
     void flag(const std::string& names, bool& target, const std::string& help);
 
     /// An option naming an output file ("" or "-": standard output). Before the tool's
-    /// body runs, its folder must exist and be writable, and no two output options may
-    /// name the same file.
+    /// body runs, its folder must exist and be writable, and it may name neither another
+    /// output nor an input (a positional input or an input_file_option).
     void output_file_option(const std::string& names, std::string& target, const std::string& value_name,
                             const std::string& help);
+
+    /// An option naming an input file: no output option may name the same file (it would
+    /// be replaced), except the output option rewritable_by (say a checkpoint resumed
+    /// and rolled on in place).
+    void input_file_option(const std::string& names, std::string& target, const std::string& value_name,
+                           const std::string& help, const std::string& rewritable_by = "");
 
     /// Shared spellings, declared once here so every tool agrees.
     void output_option(std::string& target);   // -o, --output FILE

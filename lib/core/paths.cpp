@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "core/error.hpp"
 
@@ -19,7 +20,50 @@ std::string folder_of_path(const std::string& path)
     return slash == std::string::npos ? "" : path.substr(0, slash + 1);
 }
 
+/// A path that names a file which may be replaced: not standard input or output, not an
+/// existing device, pipe or folder.
+bool names_plain_file(const std::string& path)
+{
+    if (path.empty() || path == "-") return false;
+    struct stat st;
+    return ::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode);
+}
+
 } // namespace
+
+bool same_file(const std::string& a, const std::string& b)
+{
+    if (a.empty() || a == "-" || b.empty() || b == "-") return false;
+    if (a == b) return true;
+    // "s/" and "s" name one folder, also when it does not exist yet.
+    auto trimmed = [](std::string p) {
+        while (p.size() > 1 && p.back() == '/') p.pop_back();
+        return p;
+    };
+    if (a.back() == '/' || b.back() == '/') return same_file(trimmed(a), trimmed(b));
+    struct stat sa, sb;
+    if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    namespace fs = std::filesystem;
+    std::error_code e1, e2, e3, e4;
+    // weakly_canonical leaves a relative path to a missing file relative: absolute first.
+    const auto ca = fs::weakly_canonical(fs::absolute(a, e1), e2), cb = fs::weakly_canonical(fs::absolute(b, e3), e4);
+    return !e1 && !e2 && !e3 && !e4 && ca == cb;
+}
+
+void check_distinct_files(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs)
+{
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+        const NamedPath& out = outputs[k];
+        if (!names_plain_file(out.path)) continue;
+        for (std::size_t m = 0; m < k; ++m)
+            if (names_plain_file(outputs[m].path) && same_file(out.path, outputs[m].path))
+                throw UsageError(outputs[m].what + " and " + out.what + " name the same file '" + out.path + "'");
+        for (const NamedPath& in : inputs)
+            if (in.rewritable_by != out.what && names_plain_file(in.path) && same_file(out.path, in.path))
+                throw UsageError(out.what + " names the input '" + in.path + "'" +
+                                 (in.what.empty() ? "" : " (" + in.what + ")") + ": it would be replaced");
+    }
+}
 
 void check_writable(const std::string& path)
 {

@@ -12,6 +12,7 @@
 #include <omp.h>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 #include "dem/prepare.hpp"
 #include "io/input.hpp"
 #include "io/numbers.hpp"
@@ -171,6 +172,39 @@ io::Configuration sorted_by_id(const io::Configuration& c)
 }
 
 } // namespace
+
+void check_outputs(const BiaxialOutputs& out, const std::string& input, const std::string& resume)
+{
+    for (std::size_t k = 0; k < out.snap_values.size(); ++k) {
+        // The target's text names its files and is stored in checkpoints (at most 64 characters:
+        // a longer one was refused at the first checkpoint, after the work).
+        if (out.snap_text[k].size() > 64)
+            throw UsageError("--snap-at target '" + out.snap_text[k] + "' is longer than 64 characters");
+        // The b snapshot comes at eps1(a) + W: a target the run cannot complete is an error now,
+        // not a pair silently missing after the run (the slack: a sum of two decimals).
+        if (!(out.snap_values[k] + out.window <= out.until + 1e-12))
+            throw UsageError("--snap-at " + out.snap_text[k] + " and --window " + io::to_text(out.window) +
+                             " need --until at least " + io::to_text(out.snap_values[k] + out.window) + " (got " +
+                             io::to_text(out.until) + ")");
+    }
+    // The files the folders will hold may name no input and no other output.
+    auto in_folder = [](const std::string& dir, const std::string& name) {
+        return dir.empty() || dir.back() == '/' ? dir + name : dir + "/" + name;
+    };
+    std::vector<NamedPath> reads{{"", input}, {"--resume", resume, "--checkpoint"}},
+        writes{{"--curve", out.curve_path}, {"--checkpoint", out.checkpoint_path}};
+    if (!out.snap_text.empty()) {
+        writes.push_back({"--snap-dir", in_folder(out.snap_dir, "index.txt")});
+        for (const auto& t : out.snap_text)
+            for (const char* role : {"_a.gran", "_b.gran"})
+                writes.push_back({"--snap-at " + t, in_folder(out.snap_dir, t + role)});
+        if (!out.keep_dir.empty() && same_file(out.keep_dir, out.snap_dir))
+            throw UsageError("--keep-checkpoints and --snap-dir name the same folder '" + out.keep_dir +
+                             "' (both write index.txt there)");
+    }
+    if (!out.keep_dir.empty()) writes.push_back({"--keep-checkpoints", in_folder(out.keep_dir, "index.txt")});
+    check_distinct_files(reads, writes);
+}
 
 void BiaxialRun::start(const io::Configuration& input, const BiaxialPhysics& ph)
 {
@@ -352,6 +386,10 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
         if (!known && m_resumed && eps1() >= t.value)
             throw UsageError("snapshot target " + t.text + " is below the checkpoint's axial strain " +
                              io::to_text(eps1()) + "; resume from an earlier checkpoint");
+        // A fresh run from a strained configuration (one with a reference box) starts above 0.
+        if (!known && !m_resumed && eps1() >= t.value)
+            throw UsageError("snapshot target " + t.text + " is not above the configuration's axial strain " +
+                             io::to_text(eps1()));
         targets.push_back(t);
     }
     // Targets of the checkpoint not asked for again are kept (their state is part of the run).

@@ -51,6 +51,13 @@ struct BiaxialOutputs {
 /// The 11 contract columns of the curve table.
 extern const std::vector<std::string> curve_columns;
 
+/// Check the outputs of a run before any work (UsageError): every --snap-at target within
+/// --until (with its window) and short enough for a checkpoint; no snapshot, index or
+/// output file naming the input (input, "-" for none), the checkpoint resumed (resume,
+/// "" for none; --checkpoint may roll it on) or another output; the snapshot and kept
+/// checkpoint folders distinct.
+void check_outputs(const BiaxialOutputs& out, const std::string& input, const std::string& resume);
+
 class BiaxialRun {
 public:
     System sys;

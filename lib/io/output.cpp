@@ -111,12 +111,13 @@ Output::~Output()
 
 std::ostream& Output::stream() { return m_stdout ? std::cout : m_file; }
 
-void Output::commit()
+void Output::finish()
 {
+    if (m_finished) return;
     if (m_stdout) {
         std::cout.flush();
         if (!std::cout) throw Failure("write error on standard output");
-        m_committed = true;
+        m_finished = true;
         return;
     }
     m_file.flush();
@@ -125,7 +126,7 @@ void Output::commit()
     ok = ok && !m_file.fail();
     if (m_direct) {
         if (!ok) throw Failure(m_path + ": write error");
-        m_committed = true;
+        m_finished = true;
         return;
     }
     if (ok) {
@@ -140,12 +141,27 @@ void Output::commit()
         std::remove(m_temp.c_str());
         throw Failure(m_path + ": write error (disk full?)");
     }
-    if (std::rename(m_temp.c_str(), m_path.c_str()) != 0) {
+    m_finished = true;
+}
+
+void Output::commit()
+{
+    if (m_committed) return;
+    finish();
+    if (!m_stdout && !m_direct && std::rename(m_temp.c_str(), m_path.c_str()) != 0) {
         int err = errno;
         std::remove(m_temp.c_str());
         throw Failure(m_path + ": cannot rename into place: " + std::strerror(err));
     }
     m_committed = true;
+}
+
+void commit_all(std::initializer_list<Output*> outputs)
+{
+    for (Output* o : outputs)
+        if (o) o->finish();
+    for (Output* o : outputs)
+        if (o) o->commit();
 }
 
 } // namespace gran::io

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 #include <functional>
+#include <initializer_list>
 
 namespace gran::io {
 
@@ -17,7 +18,10 @@ public:
     Output& operator=(const Output&) = delete;
 
     std::ostream& stream();
-    /// Flush, check for write errors (throws Failure naming the file), fsync and rename.
+    /// Flush, check for write errors (throws Failure naming the file) and fsync: the
+    /// file is complete but not yet in place. Done by commit() when not called before.
+    void finish();
+    /// finish(), then rename into place.
     void commit();
     const std::string& path() const { return m_path; }
 
@@ -25,13 +29,18 @@ private:
     std::string m_path, m_temp;
     std::ofstream m_file;
     int m_lock = -1; ///< descriptor holding the lock that marks the temporary as in use
-    bool m_stdout = false, m_direct = false, m_committed = false;
+    bool m_stdout = false, m_direct = false, m_finished = false, m_committed = false;
 };
 
 /// Remove the temporaries ".NAME.tmp.XXXXXX" in folder dir (with a trailing '/', or "")
 /// left by a killed writer, for every NAME that keep_name accepts. A temporary whose
 /// writer is alive holds a lock and is left alone.
 void remove_stale_temporaries(const std::string& dir, const std::function<bool(const std::string&)>& is_target);
+
+/// Commit several outputs of one run: every one is finished (complete, checked, synced)
+/// before any is renamed into place, so a failed one leaves none of them behind (a null
+/// pointer is an output not asked for).
+void commit_all(std::initializer_list<Output*> outputs);
 
 /// Write a whole file atomically from a callback that fills the stream.
 template <class F> void write_atomically(const std::string& path, F&& fill, bool binary = false)
