@@ -181,6 +181,9 @@ DisplacementField displacements_from_table(const io::Table& t)
         const double id = t.at(k, ci);
         if (id != std::floor(id) || std::abs(id) > 9007199254740992.0)
             throw InputError(t.source, t.row_line[k], "id is not an integer");
+        // From 2^53 on, the text was rounded when read (9007199254740993 reads as ...992).
+        if (std::abs(id) >= 9007199254740992.0)
+            throw InputError(t.source, t.row_line[k], "id is too large to be read exactly (at most 2^53 - 1)");
         d.id[k] = static_cast<std::int64_t>(id);
         double x = t.at(k, cx), y = t.at(k, cy);
         std::int32_t nx = 0, ny = 0;

@@ -163,6 +163,11 @@ void write_triangles(std::ostream& out, const TriangleField& f, int threads)
     std::vector<std::string> cols{"i", "j", "k", "cx", "cy", "area", "dudx", "dudy", "dvdx", "dvdy"};
     if (f.has_vertices)
         for (const char* c : {"x1", "y1", "x2", "y2", "x3", "y3"}) cols.emplace_back(c);
+    // 2^53: ids beyond it do not survive a double (9007199254740993 was written as ...992).
+    for (const auto* ids : {&f.i, &f.j, &f.k})
+        for (std::int64_t id : *ids)
+            if (std::abs(static_cast<double>(id)) >= 9007199254740992.0)
+                throw Failure("grain id " + std::to_string(id) + " is too large for a table (at most 2^53 - 1)");
     io::TableWriter w(out, cols);
     w.meta("cell", std::vector<double>{f.box.lx(), f.box.ly()});
     w.meta("cell2", std::vector<double>{f.box2.lx(), f.box2.ly()});
@@ -242,6 +247,10 @@ TriangleField triangles_from_table(const io::Table& t)
                 const double v = row[c];
                 if (v != std::floor(v) || std::abs(v) > 9007199254740992.0)
                     throw InputError(t.source, t.row_line[r], "vertex id '" + t.columns[c] + "' is not an integer");
+                // From 2^53 on, the text was rounded when read: another grain's id, perhaps.
+                if (std::abs(v) >= 9007199254740992.0)
+                    throw InputError(t.source, t.row_line[r],
+                                     "vertex id '" + t.columns[c] + "' is too large to be read exactly (at most 2^53 - 1)");
                 return static_cast<std::int64_t>(v);
             };
             f.i[r] = id(*ci);
