@@ -121,6 +121,21 @@ Table parse_table(std::string_view text, const std::string& source)
                 t.header_line = hline;
                 header_text = htext;
             } else {
+                // A repeated header joins tables with cat; metadata lines above it must repeat
+                // the first table's, or two different tables (two windows' triangles) would
+                // pass for one.
+                for (std::size_t k = 0; k + 1 < pending.size(); ++k) {
+                    std::vector<std::string_view> mw;
+                    split_words(strip_comment_mark(pending[k].second), mw);
+                    if (mw.empty()) continue;
+                    const auto* first = t.find_meta(mw[0]);
+                    bool same = first && first->size() == mw.size() - 1;
+                    for (std::size_t w = 1; same && w < mw.size(); ++w) same = (*first)[w - 1] == mw[w];
+                    if (!same)
+                        throw InputError(source, pending[k].first,
+                                         "metadata '# " + std::string(mw[0]) +
+                                             "' differs from the first table's: two different tables joined");
+                }
                 bool same = hw.size() == t.columns.size();
                 for (std::size_t c = 0; same && c < hw.size(); ++c) same = hw[c] == t.columns[c];
                 if (!same)
