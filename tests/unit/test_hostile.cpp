@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "io/output.hpp"
+#include "io/table.hpp"
 
 using namespace gran;
 namespace fs = std::filesystem;
@@ -90,4 +91,21 @@ TEST_CASE("outputs committed together: a failed one leaves none of them in place
     }
     REQUIRE(fs::file_size(d / "a.txt") == 2);
     REQUIRE(fs::file_size(d / "b.txt") == 2);
+}
+
+TEST_CASE("tables joined with cat are one table only when their metadata agree", "[io][table]")
+{
+    const std::string a = "# cell 3 4\n# origin 0 0\n# x y\n1 2\n3 4\n";
+    const std::string b = "# cell 3 4.5\n# origin 0 0\n# x y\n5 6\n";
+    const auto same = io::parse_table(a + a, "t");
+    REQUIRE(same.rows() == 4);
+    REQUIRE(io::parse_table(a + "# x y\n7 8\n", "t").rows() == 3); // a repeated header alone
+    try {
+        io::parse_table(a + b, "t");
+        FAIL("two different tables were read as one");
+    } catch (const InputError& e) {
+        REQUIRE(e.line == 6);
+        REQUIRE(std::string(e.what()).find("'# cell'") != std::string::npos);
+    }
+    REQUIRE_THROWS_AS(io::parse_table(a + "# shuffle 7\n# x y\n5 6\n", "t"), InputError); // a key the first lacks
 }
