@@ -118,12 +118,8 @@ std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end)
     auto crossing = [&](double dir) {
         const double h = step;
         double prev_b = b, prev_c = fit.chi2;
-        // Bounded: a step below the spacing of doubles at b leaves bb where it is, and the
-        // walk to the end of the data never ended (scales within 1e-11 of each other).
-        const double max_steps = std::min((u[n - 1] - u[0]) / h + 4, 1e7);
-        double steps = 0;
         for (double bb = b + dir * h;; bb += dir * h) {
-            const bool last = (dir > 0 ? bb >= u[n - 1] : bb <= u[0]) || ++steps > max_steps;
+            const bool last = dir > 0 ? bb >= u[n - 1] : bb <= u[0];
             if (last) bb = dir > 0 ? u[n - 1] : u[0];
             double c = fit_at(u, v, w, bb).chi2;
             if (c >= target) return prev_b + (bb - prev_b) * (target - prev_c) / (c - prev_c);
