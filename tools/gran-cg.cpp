@@ -88,7 +88,6 @@ int main(int argc, char** argv)
         notes.subtracted = subtracted ? &*subtracted : nullptr;
         notes.cell_strain = cell_strain ? &*cell_strain : nullptr;
         gran::strain::write_scale_table(out.stream(), rows, fields, tris.box, notes);
-        if (map_out) map_out->commit();
-        out.commit();
+        gran::io::commit_all({map_out ? &*map_out : nullptr, &out}); // both complete before either is in place
     });
 }

@@ -70,7 +70,6 @@ int main(int argc, char** argv)
             sum.emplace(summary);
             gran::strain::write_correlation_summary(sum->stream(), e, tags);
         }
-        out.commit();
-        if (sum) sum->commit();
+        gran::io::commit_all({&out, sum ? &*sum : nullptr}); // both complete before either is in place
     });
 }

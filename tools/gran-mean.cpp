@@ -57,6 +57,7 @@ int main(int argc, char** argv)
         const auto mean = gran::scaling::ensemble_mean(tables);
         gran::io::Output out(output);
         gran::scaling::write_ensemble_mean(out.stream(), mean, tags);
+        // Every output is complete before any is renamed into place.
         std::optional<gran::io::Output> samples_out, spread_out;
         if (!per_sample.empty()) {
             samples_out.emplace(per_sample);
@@ -66,8 +67,6 @@ int main(int argc, char** argv)
             spread_out.emplace(spread);
             gran::scaling::write_window_spread(spread_out->stream(), *ws, tags);
         }
-        out.commit();  // the main output first, the others after it
-        if (samples_out) samples_out->commit();
-        if (spread_out) spread_out->commit();
+        gran::io::commit_all({&out, samples_out ? &*samples_out : nullptr, spread_out ? &*spread_out : nullptr});
     });
 }

@@ -51,12 +51,20 @@ struct BiaxialOutputs {
 /// The 11 contract columns of the curve table.
 extern const std::vector<std::string> curve_columns;
 
+/// Check the outputs of a run before any work (UsageError): every --snap-at target within
+/// --until (with its window) and short enough for a checkpoint; no snapshot, index or
+/// output file naming the input (input, "-" for none), the checkpoint resumed (resume,
+/// "" for none; --checkpoint may roll it on) or another output; the snapshot and kept
+/// checkpoint folders distinct.
+void check_outputs(const BiaxialOutputs& out, const std::string& input, const std::string& resume);
+
 class BiaxialRun {
 public:
     System sys;
     BiaxialState st;
 
-    /// Fresh start from a configuration (its reference box is the strain origin).
+    /// Fresh start from a configuration (its reference box is the strain origin); grains are
+    /// taken in id order whatever the order of the rows, so the run depends on the packing only.
     void start(const io::Configuration& c, const BiaxialPhysics& physics);
     /// Continue from a checkpoint file; throws UsageError if a set physics field conflicts.
     void resume(const std::string& path, const BiaxialPhysics& physics);
