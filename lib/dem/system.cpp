@@ -10,10 +10,13 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "dem/layout.hpp"
 
 namespace gran::dem {
 
 namespace {
+
+using namespace layout;
 
 // Fixed block sizes for reductions: partial sums over blocks of pairs or grains
 // are combined serially in block order, so the result does not depend on the
@@ -21,10 +24,10 @@ namespace {
 constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
 constexpr int nvals = 10;
-constexpr int lanes = 8; // partial sums per pair block (fixed: part of the summation order)
 // The thread governor's probes: about 40 ms of one-thread steps, at most 48 steps (N = 10 000:
 // 48 steps of 0.3 ms; N = 200 000: 8 steps of 18 ms, where 48 would be almost a second).
 constexpr double probe_seconds = 0.04;
+static_assert(grain_block % chunk == 0, "grain blocks hold whole chunks");
 
 template <class T> void permute(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& tmp)
 {
@@ -32,186 +35,6 @@ template <class T> void permute(std::vector<T>& v, const std::vector<std::int32_
     tmp.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = v[order[k]];
     v.swap(tmp);
-}
-
-inline double wrap_half(double d)
-{
-    // Reduced separations stay within (-1.5, 1.5) because positions are wrapped at every rebuild.
-    if (d > 0.5) d -= 1.0;
-    else if (d < -0.5) d += 1.0;
-    return d;
-}
-
-// The register shuffles below are GCC's __builtin_shuffle: other compilers (the fuzzers'
-// clang) take the scalar paths, which give the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
-#define GRAN_SHUFFLE_AVX512 1
-#else
-#define GRAN_SHUFFLE_AVX512 0
-#endif
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
-#define GRAN_SHUFFLE_AVX 1
-#else
-#define GRAN_SHUFFLE_AVX 0
-#endif
-
-#if GRAN_SHUFFLE_AVX512
-// Eight doubles as one AVX-512 register (GCC vector extension: no intrinsics, whose
-// headers trip GCC 12's -Wmaybe-uninitialized).
-typedef double v8d __attribute__((vector_size(64)));
-typedef long long v8i __attribute__((vector_size(64)));
-
-/// Fields 0..5 (sx sy vx vy w a) of the 8 grains G[idx[0..7]], each field as one vector:
-/// the 8 records (one 64-byte line each) are loaded whole and transposed in registers,
-/// 8 loads and 22 shuffles instead of 48 scalar loads and stores. Pure data movement, so
-/// the values are those of the scalar gather, bit for bit.
-inline void gather_fields(const Grain* G, const std::int32_t* idx, v8d f[6])
-{
-    static_assert(sizeof(Grain) == 64 && alignof(Grain) == 64); // fields as declared: Motion, then a
-    v8d r[8];
-    for (int l = 0; l < 8; ++l) std::memcpy(&r[l], &G[idx[l]], sizeof(v8d));
-    // Element e of the result takes element e of the mask from (a, b) concatenated.
-    const v8i lo = {0, 8, 2, 10, 4, 12, 6, 14}, hi = {1, 9, 3, 11, 5, 13, 7, 15};
-    const v8i even = {0, 1, 4, 5, 8, 9, 12, 13}, odd = {2, 3, 6, 7, 10, 11, 14, 15};
-    // pairs of rows interleaved, then 128-bit blocks regrouped twice
-    const v8d t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
-    const v8d t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
-    const v8d t4 = __builtin_shuffle(r[4], r[5], lo), t5 = __builtin_shuffle(r[4], r[5], hi);
-    const v8d t6 = __builtin_shuffle(r[6], r[7], lo), t7 = __builtin_shuffle(r[6], r[7], hi);
-    const v8d u0 = __builtin_shuffle(t0, t2, even), u1 = __builtin_shuffle(t0, t2, odd);
-    const v8d u2 = __builtin_shuffle(t1, t3, even), u3 = __builtin_shuffle(t1, t3, odd);
-    const v8d u4 = __builtin_shuffle(t4, t6, even), u5 = __builtin_shuffle(t4, t6, odd);
-    const v8d u6 = __builtin_shuffle(t5, t7, even), u7 = __builtin_shuffle(t5, t7, odd);
-    f[0] = __builtin_shuffle(u0, u4, even); // sx
-    f[4] = __builtin_shuffle(u0, u4, odd);  // w
-    f[2] = __builtin_shuffle(u1, u5, even); // vx
-    f[1] = __builtin_shuffle(u2, u6, even); // sy
-    f[5] = __builtin_shuffle(u2, u6, odd);  // a
-    f[3] = __builtin_shuffle(u3, u7, even); // vy
-}
-#endif
-
-/// Consecutive grains in structure-of-arrays form: field k (Grain's order: sx sy vx vy w a
-/// inv_m inv_I) of grain c0 + l is f[k][l]. The per-grain passes (predictor, corrector,
-/// kinetic sums) run on it as plain loops the compiler vectorises; the values are moved,
-/// never recomputed, so the results are those of a loop over the records, bit for bit.
-constexpr int chunk = 64;
-struct GrainChunk {
-    alignas(64) double f[8][chunk];
-};
-static_assert(sizeof(Grain) == 8 * sizeof(double), "Grain is eight doubles");
-
-#if GRAN_SHUFFLE_AVX512
-/// r[k] (8 doubles each) becomes its transpose: element e of the new r[k] is element k of
-/// the old r[e]. Three rounds of two-source shuffles; its own inverse.
-inline void transpose8(v8d r[8])
-{
-    const v8i lo = {0, 8, 2, 10, 4, 12, 6, 14}, hi = {1, 9, 3, 11, 5, 13, 7, 15};
-    const v8i lo2 = {0, 1, 8, 9, 4, 5, 12, 13}, hi2 = {2, 3, 10, 11, 6, 7, 14, 15};
-    const v8i lo4 = {0, 1, 2, 3, 8, 9, 10, 11}, hi4 = {4, 5, 6, 7, 12, 13, 14, 15};
-    v8d t[8], u[8];
-    for (int k = 0; k < 8; k += 2) {
-        t[k] = __builtin_shuffle(r[k], r[k + 1], lo);
-        t[k + 1] = __builtin_shuffle(r[k], r[k + 1], hi);
-    }
-    // t[2q] holds fields 0 2 4 6, t[2q+1] fields 1 3 5 7, of rows 2q, 2q+1 interleaved
-    for (int q = 0; q < 8; q += 4)
-        for (int h = 0; h < 2; ++h) {
-            u[q + h] = __builtin_shuffle(t[q + h], t[q + 2 + h], lo2);
-            u[q + 2 + h] = __builtin_shuffle(t[q + h], t[q + 2 + h], hi2);
-        }
-    // u[q + 0..3] hold fields (0,4) (1,5) (2,6) (3,7) of rows q..q+3
-    for (int h = 0; h < 4; ++h) {
-        r[h] = __builtin_shuffle(u[h], u[4 + h], lo4);
-        r[h + 4] = __builtin_shuffle(u[h], u[4 + h], hi4);
-    }
-}
-#endif
-
-#if GRAN_SHUFFLE_AVX
-/// Four doubles (GCC vector extension).
-typedef double v4d __attribute__((vector_size(32)));
-typedef long long v4i __attribute__((vector_size(32)));
-
-/// The 4 x 4 version of transpose8: element e of the new r[k] is element k of the old r[e].
-inline void transpose4(v4d r[4])
-{
-    const v4i lo = {0, 4, 2, 6}, hi = {1, 5, 3, 7}, lo2 = {0, 1, 4, 5}, hi2 = {2, 3, 6, 7};
-    const v4d t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
-    const v4d t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
-    r[0] = __builtin_shuffle(t0, t2, lo2);
-    r[1] = __builtin_shuffle(t1, t3, lo2);
-    r[2] = __builtin_shuffle(t0, t2, hi2);
-    r[3] = __builtin_shuffle(t1, t3, hi2);
-}
-#endif
-
-/// Moves 8-double records rec[0..m) into fields c.f[k][0..m) (to_fields) or back.
-template <bool to_fields> inline void move_chunk(double* rec, int m, GrainChunk& c)
-{
-    int l = 0;
-#if GRAN_SHUFFLE_AVX512
-    for (; l + 8 <= m; l += 8) {
-        v8d r[8];
-        if constexpr (to_fields) std::memcpy(r, rec + 8 * l, sizeof r);
-        else for (int k = 0; k < 8; ++k) std::memcpy(&r[k], &c.f[k][l], sizeof(v8d));
-        transpose8(r);
-        if constexpr (to_fields) for (int k = 0; k < 8; ++k) std::memcpy(&c.f[k][l], &r[k], sizeof(v8d));
-        else std::memcpy(rec + 8 * l, r, sizeof r);
-    }
-#endif
-#if GRAN_SHUFFLE_AVX // (without AVX, GCC lowers 4-double vectors badly: 2.3 times slower than scalar copies)
-    // Unaligned, aliasing views of 4 doubles (the records and the fields are plain doubles).
-    typedef double v4d_view __attribute__((vector_size(32), may_alias, aligned(8)));
-    for (; l + 4 <= m; l += 4)
-        for (int h = 0; h < 8; h += 4) { // fields h..h+3 of records l..l+3
-            v4d r[4];
-            for (int e = 0; e < 4; ++e)
-                r[e] = to_fields ? *reinterpret_cast<const v4d_view*>(rec + 8 * (l + e) + h)
-                                 : *reinterpret_cast<const v4d_view*>(&c.f[h + e][l]);
-            transpose4(r);
-            for (int e = 0; e < 4; ++e) {
-                if constexpr (to_fields) *reinterpret_cast<v4d_view*>(&c.f[h + e][l]) = r[e];
-                else *reinterpret_cast<v4d_view*>(rec + 8 * (l + e) + h) = r[e];
-            }
-        }
-#endif
-    for (; l < m; ++l)
-        for (int k = 0; k < 8; ++k) {
-            if constexpr (to_fields) c.f[k][l] = rec[8 * l + k];
-            else rec[8 * l + k] = c.f[k][l];
-        }
-}
-
-/// Loads grains G[0..m) into c.
-inline void load_chunk(const Grain* G, int m, GrainChunk& c)
-{
-    move_chunk<true>(const_cast<double*>(reinterpret_cast<const double*>(G)), m, c);
-}
-
-/// Stores c back into grains G[0..m).
-inline void store_chunk(Grain* G, int m, GrainChunk& c) { move_chunk<false>(reinterpret_cast<double*>(G), m, c); }
-
-enum Field { f_sx, f_sy, f_vx, f_vy, f_w, f_a, f_inv_m, f_inv_I };
-
-/// Grains per incidence group (see System::index_pairs).
-constexpr int inc_lanes = 8;
-static_assert(chunk % inc_lanes == 0 && grain_block % chunk == 0, "chunks hold whole incidence groups");
-
-/// Sums the incidence slots of group grp (grains inc_lanes grp + l): slot p of lane l is
-/// base[grp] + inc_lanes p + l, unused slots hold +0. Each grain's slots are added in
-/// their order from +0, so a padding +0 changes no bit (a sum from +0 is never -0).
-inline void sum_group(const std::int32_t* base, std::size_t grp, const double* IX, const double* IY,
-                      const double* IT, double* fx, double* fy, double* t)
-{
-    alignas(64) double sx[inc_lanes] = {}, sy[inc_lanes] = {}, st[inc_lanes] = {};
-    for (std::int32_t q = base[grp]; q < base[grp + 1]; q += inc_lanes)
-        for (int l = 0; l < inc_lanes; ++l) {
-            sx[l] += IX[q + l];
-            sy[l] += IY[q + l];
-            st[l] += IT[q + l];
-        }
-    for (int l = 0; l < inc_lanes; ++l) fx[l] = sx[l], fy[l] = sy[l], t[l] = st[l];
 }
 
 std::string number(double v)
@@ -291,9 +114,7 @@ void System::load(const io::Configuration& c)
     }
     m_integ = GearPC3{};
     std::visit([&](auto& integ) { integ.resize(n); }, m_integ);
-    m_pi.clear();
-    m_pj.clear();
-    m_pft.clear();
+    m_list = NeighbourList{};
     m_nt = omp_get_max_threads();
     rebuild();
     initial_forces();
@@ -381,14 +202,14 @@ SystemArrays System::save_arrays() const
         s.sx[i] = g.sx; s.sy[i] = g.sy; s.vx[i] = g.vx; s.vy[i] = g.vy; s.w[i] = g.w;
     }
     s.d = std::visit([](const auto& integ) { return integ.save(); }, m_integ);
-    s.bsx = m_bsx;
-    s.bsy = m_bsy;
-    s.build_Lx = m_build_Lx;
-    s.build_Ly = m_build_Ly;
-    s.pi = m_pi;
-    s.pj = m_pj;
-    s.pft = m_pft;
-    s.rebuilds = m_rebuilds;
+    s.bsx = m_list.build_x();
+    s.bsy = m_list.build_y();
+    s.build_Lx = m_list.build_Lx();
+    s.build_Ly = m_list.build_Ly();
+    s.pi = m_list.first();
+    s.pj = m_list.second();
+    s.pft = m_list.springs();
+    s.rebuilds = m_list.rebuilds();
     return s;
 }
 
@@ -413,15 +234,9 @@ void System::restore_arrays(SystemArrays&& s)
     if (p.integrator == Integrator::gear) m_integ = GearPC3{};
     else m_integ = VelocityVerlet{};
     std::visit([&](auto& integ) { integ.restore(std::move(s.d)); }, m_integ);
-    m_bsx = std::move(s.bsx);
-    m_bsy = std::move(s.bsy);
-    m_build_Lx = s.build_Lx;
-    m_build_Ly = s.build_Ly;
-    m_pi = std::move(s.pi);
-    m_pj = std::move(s.pj);
-    m_pft = std::move(s.pft);
-    m_rebuilds = s.rebuilds;
-    index_pairs();
+    m_list.restore(m_g, std::move(s.pi), std::move(s.pj), std::move(s.pft), std::move(s.bsx), std::move(s.bsy),
+                   s.build_Lx, s.build_Ly, s.rebuilds);
+    pairs_changed();
 }
 
 void System::fail_instability(const std::string& what) const
@@ -435,19 +250,6 @@ void System::fail_instability(const std::string& what) const
 void System::rebuild()
 {
     const std::size_t n = size();
-    ++m_rebuilds;
-    m_amax = 0;
-    m_amin = n ? m_g[0].a : 0;
-    for (const Grain& g : m_g) {
-        m_amax = std::max(m_amax, g.a);
-        m_amin = std::min(m_amin, g.a);
-    }
-    const double Lx = cx.L, Ly = cy.L;
-    const double rc = 2 * m_amax + p.skin;
-    if (n > 1 && (Lx <= 2 * rc || Ly <= 2 * rc))
-        throw Failure("the cell (" + number(Lx) + " x " + number(Ly) +
-                      ") is too small for the largest grains: each edge must exceed 2 (d_max + skin) = " +
-                      number(2 * rc));
     // Wrap reduced positions into [0, 1), counting images.
     for (std::size_t i = 0; i < n; ++i) {
         Grain& g = m_g[i];
@@ -458,34 +260,7 @@ void System::rebuild()
         if (f != 0) { g.sy -= f; m_imy[i] += static_cast<std::int32_t>(f); }
         if (g.sy >= 1) { g.sy -= 1; m_imy[i] += 1; }
     }
-    // Bins at least rc wide; at most about 4 per grain (a dense packing has 1 per 2.6
-    // grains, so this binds only for a nearly empty cell, such as a corrupt checkpoint's,
-    // whose bin count would otherwise overflow): wider bins find the same pairs.
-    double fx = Lx / rc, fy = Ly / rc;
-    const double max_bins = 4.0 * static_cast<double>(n) + 16;
-    if (fx * fy > max_bins) {
-        const double shrink = std::sqrt(max_bins / (fx * fy));
-        fx = std::min(fx * shrink, max_bins), fy = std::min(fy * shrink, max_bins);
-    }
-    const int nbx = std::max(1, static_cast<int>(fx)), nby = std::max(1, static_cast<int>(fy));
-    const bool cells = nbx >= 3 && nby >= 3;
-    const std::size_t nbins = cells ? static_cast<std::size_t>(nbx) * nby : 1;
-    std::vector<std::int32_t> bin(n), bin_start(nbins + 1, 0), order(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        int bx = cells ? std::min(nbx - 1, static_cast<int>(m_g[i].sx * nbx)) : 0;
-        int by = cells ? std::min(nby - 1, static_cast<int>(m_g[i].sy * nby)) : 0;
-        bin[i] = by * (cells ? nbx : 1) + bx;
-        bin_start[bin[i] + 1]++;
-    }
-    for (std::size_t b = 0; b < nbins; ++b) bin_start[b + 1] += bin_start[b];
-    {
-        std::vector<std::int32_t> fill(bin_start.begin(), bin_start.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) order[fill[bin[i]]++] = static_cast<std::int32_t>(i);
-    }
-    // Old contacts with history, as (i, j) keys in the new numbering.
-    std::vector<std::int32_t> newindex(n);
-    if (p.sort) {
-        for (std::size_t k = 0; k < n; ++k) newindex[order[k]] = static_cast<std::int32_t>(k);
+    m_list.rebuild(m_g, cx.L, cy.L, p.skin, p.sort, m_nt, [&](const std::vector<std::int32_t>& order) {
         std::vector<std::int64_t> tl;
         std::vector<std::int32_t> ti;
         std::vector<Grain> tg;
@@ -493,133 +268,18 @@ void System::rebuild()
         for (auto* v : {&m_type, &m_imx, &m_imy}) permute(*v, order, ti);
         permute(m_g, order, tg);
         std::visit([&](auto& integ) { integ.permute(order); }, m_integ);
-        std::vector<std::int32_t> tb;
-        permute(bin, order, tb);
-        std::iota(order.begin(), order.end(), 0);
-    } else {
-        std::iota(newindex.begin(), newindex.end(), 0);
-    }
-    std::vector<std::pair<std::uint64_t, double>> history;
-    for (std::size_t k = 0; k < m_pi.size(); ++k) {
-        if (m_pft[k] == 0) continue;
-        std::uint32_t u = newindex[m_pi[k]], v = newindex[m_pj[k]];
-        if (u > v) std::swap(u, v);
-        history.emplace_back((static_cast<std::uint64_t>(u) << 32) | v, m_pft[k]);
-    }
-    std::sort(history.begin(), history.end());
-
-    // Search: per grain, partners j > i within a_i + a_j + skin; two passes (count, fill).
-    const double skin = p.skin;
-    const Grain* G = m_g.data();
-    std::vector<std::int32_t> count(n + 1, 0);
-    std::vector<std::int32_t> new_pi, new_pj;
-    auto scan = [&](std::size_t i, auto&& emit) {
-        const double xi = G[i].sx, yi = G[i].sy, ai = G[i].a;
-        auto test = [&](std::size_t j) {
-            if (j <= i) return;
-            double dx = wrap_half(G[j].sx - xi) * Lx, dy = wrap_half(G[j].sy - yi) * Ly;
-            double cut = ai + G[j].a + skin;
-            if (dx * dx + dy * dy < cut * cut) emit(static_cast<std::int32_t>(j));
-        };
-        if (!cells) {
-            for (std::size_t j = i + 1; j < n; ++j) test(j);
-            return;
-        }
-        const int bx = bin[i] % nbx, by = bin[i] / nbx;
-        for (int oy = -1; oy <= 1; ++oy) {
-            int yy = (by + oy + nby) % nby;
-            for (int ox = -1; ox <= 1; ++ox) {
-                int xx = (bx + ox + nbx) % nbx;
-                int b = yy * nbx + xx;
-                for (std::int32_t q = bin_start[b]; q < bin_start[b + 1]; ++q) test(order[q]);
-            }
-        }
-    };
-    const long nl = static_cast<long>(n);
-    const bool par = n >= parallel_min_grains;
-#pragma omp parallel for schedule(static) num_threads(m_nt) if (par)
-    for (long i = 0; i < nl; ++i) {
-        std::int32_t c = 0;
-        scan(i, [&](std::int32_t) { ++c; });
-        count[i + 1] = c;
-    }
-    for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
-    const std::size_t np = count[n];
-    new_pi.resize(np);
-    new_pj.resize(np);
-    std::vector<double> new_ft(np, 0.0);
-#pragma omp parallel for schedule(static) num_threads(m_nt) if (par)
-    for (long i = 0; i < nl; ++i) {
-        std::int32_t k = count[i];
-        scan(i, [&](std::int32_t j) { new_pj[k++] = j; });
-        std::sort(new_pj.begin() + count[i], new_pj.begin() + count[i + 1]);
-        for (std::int32_t q = count[i]; q < count[i + 1]; ++q) {
-            new_pi[q] = static_cast<std::int32_t>(i);
-            if (history.empty()) continue;
-            std::uint64_t key = (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint32_t>(new_pj[q]);
-            auto it = std::lower_bound(history.begin(), history.end(), key,
-                                       [](const std::pair<std::uint64_t, double>& h, std::uint64_t k) { return h.first < k; });
-            if (it != history.end() && it->first == key) new_ft[q] = it->second;
-        }
-    }
-    m_pi.swap(new_pi);
-    m_pj.swap(new_pj);
-    m_pft.swap(new_ft);
-    m_bsx.resize(n);
-    m_bsy.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        m_bsx[i] = m_g[i].sx;
-        m_bsy[i] = m_g[i].sy;
-    }
-    m_build_Lx = Lx;
-    m_build_Ly = Ly;
-    index_pairs();
+    });
+    pairs_changed();
 }
 
-void System::index_pairs()
+void System::pairs_changed()
 {
-    const std::size_t n = size(), np = m_pi.size();
-    m_amax = 0;
+    const std::size_t n = size(), np = m_list.size();
     m_amin = n ? m_g[0].a : 0;
-    for (const Grain& g : m_g) {
-        m_amax = std::max(m_amax, g.a);
-        m_amin = std::min(m_amin, g.a);
-    }
-    // Incidences: each grain's pairs in a fixed order, those where it is first (by k) then
-    // those where it is second (by k). The pair loop writes each pair's force into its two
-    // slots (+F on i, -F on j): fx + (-F) is fx - F exactly, the order is unchanged. Slots
-    // are laid out by groups of inc_lanes grains, lane-interleaved: grain i = inc_lanes g + l
-    // has its p-th slot at m_inc[g] + inc_lanes p + l, the group as wide as its grain with
-    // the most pairs, the rest +0. The per-grain pass then sums a group as vectors, without
-    // a loop of varying length per grain.
-    const std::size_t ngroups = (n + inc_lanes - 1) / inc_lanes;
-    std::vector<std::int32_t> nfirst(n, 0), count(n, 0);
-    for (std::size_t k = 0; k < np; ++k) {
-        nfirst[m_pi[k]]++;
-        count[m_pi[k]]++;
-        count[m_pj[k]]++;
-    }
-    m_inc.assign(ngroups + 1, 0);
-    for (std::size_t g = 0; g < ngroups; ++g) {
-        std::int32_t width = 0;
-        for (std::size_t i = g * inc_lanes; i < std::min(n, (g + 1) * inc_lanes); ++i) width = std::max(width, count[i]);
-        m_inc[g + 1] = m_inc[g] + inc_lanes * width;
-    }
-    m_slot_i.resize(np);
-    m_slot_j.resize(np);
-    {
-        std::vector<std::int32_t> fill_first(n, 0), fill_second(nfirst);
-        auto slot = [&](std::size_t i, std::int32_t p) {
-            return m_inc[i / inc_lanes] + inc_lanes * p + static_cast<std::int32_t>(i % inc_lanes);
-        };
-        for (std::size_t k = 0; k < np; ++k) {
-            m_slot_i[k] = slot(m_pi[k], fill_first[m_pi[k]]++);
-            m_slot_j[k] = slot(m_pj[k], fill_second[m_pj[k]]++);
-        }
-    }
-    m_incx.assign(m_inc[ngroups], 0);
-    m_incy.assign(m_inc[ngroups], 0);
-    m_inct.assign(m_inc[ngroups], 0);
+    for (const Grain& g : m_g) m_amin = std::min(m_amin, g.a);
+    m_incx.assign(m_list.slots(), 0);
+    m_incy.assign(m_list.slots(), 0);
+    m_inct.assign(m_list.slots(), 0);
     m_pflag.assign(np, 0);
     m_mass.resize(n);
     m_inertia.resize(n);
@@ -635,14 +295,14 @@ void System::index_pairs()
 
 void System::refresh_damping()
 {
-    const std::size_t np = m_pi.size();
+    const std::size_t np = m_list.size();
+    const std::int32_t *PI = m_list.first().data(), *PJ = m_list.second().data();
     m_peta.resize(np);
     if (p.damping == Damping::rate) {
-        for (std::size_t k = 0; k < np; ++k)
-            m_peta[k] = damping_eta_rate(p.gamma_n, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+        for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta_rate(p.gamma_n, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
     } else {
         const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
-        for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta(eta0, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+        for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta(eta0, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
     }
     m_eta_k_n = p.k_n;
     m_eta_zeta = p.zeta;
@@ -657,7 +317,7 @@ void System::refresh_net_forces() const
     const std::size_t n = size();
     for (std::size_t g = 0; g * inc_lanes < n; ++g) {
         double fx[inc_lanes], fy[inc_lanes], t[inc_lanes];
-        sum_group(m_inc.data(), g, m_incx.data(), m_incy.data(), m_inct.data(), fx, fy, t);
+        sum_group(m_list.groups().data(), g, m_incx.data(), m_incy.data(), m_inct.data(), fx, fy, t);
         for (std::size_t l = 0; l < inc_lanes && g * inc_lanes + l < n; ++l) {
             const std::size_t i = g * inc_lanes + l;
             m_fx[i] = fx[l];
@@ -670,15 +330,15 @@ void System::refresh_net_forces() const
 
 std::vector<double> System::pair_fx() const
 {
-    std::vector<double> f(m_pi.size());
-    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incx[m_slot_i[k]];
+    std::vector<double> f(m_list.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incx[m_list.slot_i()[k]];
     return f;
 }
 
 std::vector<double> System::pair_fy() const
 {
-    std::vector<double> f(m_pi.size());
-    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incy[m_slot_i[k]];
+    std::vector<double> f(m_list.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incy[m_list.slot_i()[k]];
     return f;
 }
 
@@ -687,9 +347,10 @@ double System::mean_pair_damping_rate() const
     // A serial sum in pair order: the same value for any thread count.
     double sum = 0;
     std::size_t count = 0;
-    for (std::size_t k = 0; k < m_pi.size(); ++k) {
+    const std::int32_t *PI = m_list.first().data(), *PJ = m_list.second().data();
+    for (std::size_t k = 0; k < m_list.size(); ++k) {
         if (m_pflag[k] == 0) continue;
-        sum += damping_rate_per_pair(p.zeta, p.k_n, m_g[m_pi[k]].inv_m, m_g[m_pj[k]].inv_m);
+        sum += damping_rate_per_pair(p.zeta, p.k_n, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
         ++count;
     }
     return count ? sum / static_cast<double>(count) : std::nan("");
@@ -697,11 +358,7 @@ double System::mean_pair_damping_rate() const
 
 void System::check_rebuild(double max_disp2)
 {
-    // A pair outside the list was at least R + skin apart (R <= 2 a_max) at the build; now its
-    // separation is at least lambda (R + skin) - 2 d_max, lambda the smallest edge ratio.
-    const double lambda = std::min(cx.L / m_build_Lx, cy.L / m_build_Ly);
-    const double R = 2 * m_amax;
-    if (2 * std::sqrt(max_disp2) + (1 - lambda) * R >= p.skin * lambda) rebuild();
+    if (m_list.stale(max_disp2, cx.L, cy.L, p.skin)) rebuild();
 }
 
 void System::refresh_forces()
@@ -710,7 +367,7 @@ void System::refresh_forces()
     const double Lx = cx.L, Ly = cy.L;
     double max_disp2 = 0;
     for (std::size_t i = 0; i < size(); ++i) {
-        const double ux = (m_g[i].sx - m_bsx[i]) * Lx, uy = (m_g[i].sy - m_bsy[i]) * Ly;
+        const double ux = (m_g[i].sx - m_list.build_x()[i]) * Lx, uy = (m_g[i].sy - m_list.build_y()[i]) * Ly;
         max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
     }
     check_rebuild(max_disp2);
@@ -721,7 +378,7 @@ void System::refresh_forces()
 
 template <class Corr> void System::compute_forces(bool advance_history, Corr&& corr)
 {
-    const std::size_t n = size(), np = m_pi.size();
+    const std::size_t n = size(), np = m_list.size();
     if (p.k_n != m_eta_k_n || p.zeta != m_eta_zeta || p.damping != m_eta_mode || p.gamma_n != m_eta_gamma_n)
         refresh_damping();
     const double Lx = cx.L, Ly = cy.L;
@@ -734,11 +391,11 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     m_block.assign((nbp + nbg) * nvals, 0.0);
     double* bp = m_block.data();
     double* bg = m_block.data() + nbp * nvals;
-    const std::int32_t* PI = m_pi.data();
-    const std::int32_t* PJ = m_pj.data();
-    double* FT = m_pft.data();
-    const std::int32_t* SI = m_slot_i.data();
-    const std::int32_t* SJ = m_slot_j.data();
+    const std::int32_t* PI = m_list.first().data();
+    const std::int32_t* PJ = m_list.second().data();
+    double* FT = m_list.springs().data();
+    const std::int32_t* SI = m_list.slot_i().data();
+    const std::int32_t* SJ = m_list.slot_j().data();
     double *IX = m_incx.data(), *IY = m_incy.data(), *IT = m_inct.data();
     std::uint8_t* FLAG = m_pflag.data();
     Grain* G = m_g.data();
@@ -762,90 +419,18 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                                acc_fn[lanes] = {}, acc_nc[lanes] = {}, acc_ns[lanes] = {}, acc_ov[lanes] = {};
             for (std::size_t g = k0; g < k1; g += lanes) {
                 const int m = static_cast<int>(std::min<std::size_t>(lanes, k1 - g));
-                alignas(64) double gdx[lanes], gdy[lanes], gdvx[lanes], gdvy[lanes], gai[lanes], gaj[lanes],
-                    gwi[lanes], gwj[lanes], gft[lanes], geta[lanes];
-#if GRAN_SHUFFLE_AVX512
-                static_assert(lanes == 8);
-                if (m == lanes) {
-                    v8d fi[6], fj[6];
-                    gather_fields(G, PI + g, fi);
-                    gather_fields(G, PJ + g, fj);
-                    const v8d d[4] = {fj[0] - fi[0], fj[1] - fi[1], fj[2] - fi[2], fj[3] - fi[3]};
-                    std::memcpy(gdx, &d[0], sizeof(v8d));
-                    std::memcpy(gdy, &d[1], sizeof(v8d));
-                    std::memcpy(gdvx, &d[2], sizeof(v8d));
-                    std::memcpy(gdvy, &d[3], sizeof(v8d));
-                    std::memcpy(gwi, &fi[4], sizeof(v8d));
-                    std::memcpy(gwj, &fj[4], sizeof(v8d));
-                    std::memcpy(gai, &fi[5], sizeof(v8d));
-                    std::memcpy(gaj, &fj[5], sizeof(v8d));
-                    std::memcpy(gft, FT + g, sizeof(v8d));
-                    std::memcpy(geta, ETA + g, sizeof(v8d));
-                } else
-#endif
-#if GRAN_SHUFFLE_AVX && !GRAN_SHUFFLE_AVX512
-                if (m == lanes) {
-                    // Each field of 4 grains built in a register from scalar loads (no
-                    // round trip through the stack, whose scalar stores the vector loads
-                    // cannot forward from); the differences are the scalar gather's, bit for bit.
-                    for (int h = 0; h < lanes; h += 4) {
-                        const Grain *i0 = G + PI[g + h], *i1 = G + PI[g + h + 1], *i2 = G + PI[g + h + 2],
-                                    *i3 = G + PI[g + h + 3];
-                        const Grain *j0 = G + PJ[g + h], *j1 = G + PJ[g + h + 1], *j2 = G + PJ[g + h + 2],
-                                    *j3 = G + PJ[g + h + 3];
-#define GRAN_FIELD4(p, f) (v4d{p##0->f, p##1->f, p##2->f, p##3->f})
-                        const v4d dx4 = GRAN_FIELD4(j, sx) - GRAN_FIELD4(i, sx);
-                        const v4d dy4 = GRAN_FIELD4(j, sy) - GRAN_FIELD4(i, sy);
-                        const v4d dvx4 = GRAN_FIELD4(j, vx) - GRAN_FIELD4(i, vx);
-                        const v4d dvy4 = GRAN_FIELD4(j, vy) - GRAN_FIELD4(i, vy);
-                        const v4d ai4 = GRAN_FIELD4(i, a), aj4 = GRAN_FIELD4(j, a);
-                        const v4d wi4 = GRAN_FIELD4(i, w), wj4 = GRAN_FIELD4(j, w);
-#undef GRAN_FIELD4
-                        std::memcpy(gdx + h, &dx4, sizeof(v4d));
-                        std::memcpy(gdy + h, &dy4, sizeof(v4d));
-                        std::memcpy(gdvx + h, &dvx4, sizeof(v4d));
-                        std::memcpy(gdvy + h, &dvy4, sizeof(v4d));
-                        std::memcpy(gai + h, &ai4, sizeof(v4d));
-                        std::memcpy(gaj + h, &aj4, sizeof(v4d));
-                        std::memcpy(gwi + h, &wi4, sizeof(v4d));
-                        std::memcpy(gwj + h, &wj4, sizeof(v4d));
-                    }
-                    std::memcpy(gft, FT + g, sizeof gft);
-                    std::memcpy(geta, ETA + g, sizeof geta);
-                } else
-#endif
-                {
-                    for (int l = 0; l < m; ++l) {
-                        const std::size_t k = g + l;
-                        const Grain& gi = G[PI[k]];
-                        const Grain& gj = G[PJ[k]];
-                        gdx[l] = gj.sx - gi.sx;
-                        gdy[l] = gj.sy - gi.sy;
-                        gdvx[l] = gj.vx - gi.vx;
-                        gdvy[l] = gj.vy - gi.vy;
-                        gai[l] = gi.a;
-                        gaj[l] = gj.a;
-                        gwi[l] = gi.w;
-                        gwj[l] = gj.w;
-                        gft[l] = FT[k];
-                        geta[l] = ETA[k];
-                    }
-                    for (int l = m; l < lanes; ++l) { // padding lanes: apart, no contact
-                        gdx[l] = gdy[l] = 0.25;
-                        gdvx[l] = gdvy[l] = gwi[l] = gwj[l] = gft[l] = geta[l] = 0;
-                        gai[l] = gaj[l] = 1e-6;
-                    }
-                }
+                PairLanes L;
+                gather_pairs(G, PI + g, PJ + g, FT + g, ETA + g, m, L);
                 alignas(64) double oft[lanes], ofx[lanes], ofy[lanes], ofl[lanes];
                 for (int l = 0; l < lanes; ++l) {
-                    const double sdx = gdx[l], sdy = gdy[l];
+                    const double sdx = L.dx[l], sdy = L.dy[l];
                     // minimum image of the reduced separation, then l = h (s_j - s_i)
                     const double dx = (sdx > 0.5 ? sdx - 1.0 : (sdx < -0.5 ? sdx + 1.0 : sdx)) * Lx;
                     const double dy = (sdy > 0.5 ? sdy - 1.0 : (sdy < -0.5 ? sdy + 1.0 : sdy)) * Ly;
-                    const PairGeometry q = pair_geometry(dx, dy, gai[l] + gaj[l]);
+                    const PairGeometry q = pair_geometry(dx, dy, L.ai[l] + L.aj[l]);
                     const RelativeVelocity v =
-                        relative_velocity(gdvx[l], gdvy[l], ex, ey, dx, dy, q.nx, q.ny, gai[l], gwi[l], gaj[l], gwj[l]);
-                    const ContactForce f = hooke_coulomb(law, q.c, q.delta, v.v_n, v.v_t, gft[l], geta[l], dt);
+                        relative_velocity(L.dvx[l], L.dvy[l], ex, ey, dx, dy, q.nx, q.ny, L.ai[l], L.wi[l], L.aj[l], L.wj[l]);
+                    const ContactForce f = hooke_coulomb(law, q.c, q.delta, v.v_n, v.v_t, L.ft[l], L.eta[l], dt);
                     oft[l] = f.f_t;
                     ofl[l] = q.c + 2 * f.sliding;
                     // Force on i: -f_n n + f_t t; on j the opposite.
@@ -863,7 +448,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     acc_ns[l] += f.sliding;
                     // overlap beyond lim of the smaller radius, without a division (the rare
                     // path below measures the ratio)
-                    const double ov = q.delta - lim * (gai[l] < gaj[l] ? gai[l] : gaj[l]);
+                    const double ov = q.delta - lim * (L.ai[l] < L.aj[l] ? L.ai[l] : L.aj[l]);
                     acc_ov[l] = acc_ov[l] > ov ? acc_ov[l] : ov;
                 }
                 // The contiguous stores as vectors, then the scattered slot stores (the forces on j
@@ -913,7 +498,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
         // A chunk of grains at a time: the incidence sums (of varying length, scalar), then
         // the corrector and the kinetic terms on the chunk's arrays (vectorised), then the
         // block's sums, serially in grain order.
-        const std::int32_t* INC = m_inc.data();
+        const std::int32_t* INC = m_list.groups().data();
         double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
         constexpr bool stepping = !std::is_same_v<std::decay_t<Corr>, std::nullptr_t>;
 #pragma omp for schedule(static)
@@ -995,7 +580,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     if (bad_pair >= 0) {
         // Positions were already corrected in the fused pass: report the overlap as measured.
         std::size_t k = static_cast<std::size_t>(bad_pair);
-        fail_instability("grains " + std::to_string(m_id[m_pi[k]]) + " and " + std::to_string(m_id[m_pj[k]]) +
+        fail_instability("grains " + std::to_string(m_id[PI[k]]) + " and " + std::to_string(m_id[PJ[k]]) +
                          " overlap by " + number(bad_ratio) + " of the smaller radius (limit " + number(lim) + ")");
     }
     const double area = Lx * Ly;
@@ -1114,7 +699,7 @@ template <class Integ> void System::step_with(Integ& integ)
     double max_disp2 = 0;
     const long nl = static_cast<long>(n);
     Grain* G = m_g.data();
-    const double *BX = m_bsx.data(), *BY = m_bsy.data();
+    const double *BX = m_list.build_x().data(), *BY = m_list.build_y().data();
     const long nchunks = (nl + chunk - 1) / chunk;
 #pragma omp parallel for schedule(static) reduction(max : max_disp2) num_threads(m_nt) if (n >= parallel_min_grains)
     for (long b = 0; b < nchunks; ++b) {

@@ -11,15 +11,12 @@
 #include "core/box.hpp"
 #include "dem/contact.hpp"
 #include "dem/integrator.hpp"
+#include "dem/layout.hpp"
+#include "dem/neighbours.hpp"
 #include "dem/threads.hpp"
 #include "io/config.hpp"
 
 namespace gran::dem {
-
-/// Below this many grains the engine runs serially, whatever --threads says: the threads
-/// cost more than they bring (and spin-waiting threads on a busy machine cost a lot). The
-/// results are the same either way.
-inline constexpr std::size_t parallel_min_grains = 2048;
 
 /// Number of OpenMP threads used by the engine (results do not depend on it); t >= 1.
 void set_threads(int t);
@@ -87,13 +84,6 @@ struct Observables {
     std::int64_t contacts = 0, sliding = 0;
     double sum_fn = 0;                       ///< sum of normal force magnitudes over contacts
     double sum_unbalanced = 0;               ///< sum over grains of |net force|
-};
-
-/// One grain as the driver stores it: the record the pair loop gathers (one cache line).
-struct alignas(64) Grain : Motion {
-    double a;      ///< radius
-    double inv_m;  ///< 1 / mass
-    double inv_I;  ///< 1 / moment of inertia
 };
 
 /// The engine's per-grain and per-pair arrays in the checkpoint's layout (internal order).
@@ -172,7 +162,7 @@ public:
     /// Image counters (periodic crossings since the start), internal order.
     const std::vector<std::int32_t>& image_x() const { return m_imx; }
     const std::vector<std::int32_t>& image_y() const { return m_imy; }
-    std::int64_t rebuilds() const { return m_rebuilds; }
+    std::int64_t rebuilds() const { return m_list.rebuilds(); }
     /// The thread governor's record (steps on one thread, on all).
     const ThreadGovernor& thread_governor() const { return m_gov; }
     /// Threads the last step ran on (1 below the size where the engine runs serially).
@@ -184,9 +174,9 @@ public:
     const std::vector<double>& torque() const { refresh_net_forces(); return m_tq; }
     /// The neighbour list: pairs (pair_i()[k], pair_j()[k]), i < j, sorted by i, with the
     /// tangential spring force along t = (-n_y, n_x) of each.
-    const std::vector<std::int32_t>& pair_i() const { return m_pi; }
-    const std::vector<std::int32_t>& pair_j() const { return m_pj; }
-    const std::vector<double>& pair_ft() const { return m_pft; }
+    const std::vector<std::int32_t>& pair_i() const { return m_list.first(); }
+    const std::vector<std::int32_t>& pair_j() const { return m_list.second(); }
+    const std::vector<double>& pair_ft() const { return m_list.springs(); }
     /// Per-pair force on pair_i()[k] from pair_j()[k] of the last evaluation, and its contact
     /// flag (1 contact, 2 sliding).
     std::vector<double> pair_fx() const;
@@ -203,7 +193,8 @@ private:
     /// Pair loop and per-grain sums; corr(i, g, fx, fy, t) applies the integrator's correction
     /// in the same pass (a no-op for the initial evaluation, which adds no history).
     template <class Corr> void compute_forces(bool advance_history, Corr&& corr);
-    void index_pairs();
+    /// After the list changed (rebuild, restore): the per-pair and per-slot arrays, masses, damping.
+    void pairs_changed();
     void refresh_damping();
     void check_rebuild(double max_disp2);
     void fail_instability(const std::string& what) const;
@@ -213,12 +204,7 @@ private:
     std::vector<std::int64_t> m_id;
     std::vector<std::int32_t> m_type, m_imx, m_imy;
     std::variant<GearPC3, VelocityVerlet> m_integ;
-    std::vector<double> m_bsx, m_bsy;           ///< reduced positions at the last build
-    double m_build_Lx = 1, m_build_Ly = 1;
-    std::int64_t m_rebuilds = 0;
-
-    std::vector<std::int32_t> m_pi, m_pj;
-    std::vector<double> m_pft;                  ///< tangential spring force along t = (-n_y, n_x)
+    NeighbourList m_list;                       ///< the pairs, their springs, the build state, the slots
     /// Net force and torque per grain: written by the initial evaluation; after a time step
     /// summed from the incidence slots when asked (a step does not write them: less traffic).
     mutable std::vector<double> m_fx, m_fy, m_tq;
@@ -230,10 +216,8 @@ private:
     Damping m_eta_mode = Damping::per_pair;
     std::vector<double> m_mass, m_inertia;      ///< 1/inv_m, 1/inv_I (no divisions in the loops)
     std::vector<std::uint8_t> m_pflag;          ///< 1 contact, 2 sliding
-    std::vector<std::int32_t> m_inc;            ///< incidence group g (grains 8g..8g+7): slots [m_inc[g], m_inc[g+1]), lane-interleaved
-    std::vector<std::int32_t> m_slot_i, m_slot_j; ///< per pair: its slot on i (first) and on j (second)
     std::vector<double> m_incx, m_incy, m_inct; ///< per slot: force on the grain, tangential force
-    double m_amax = 0, m_amin = 0;
+    double m_amin = 0;                          ///< smallest radius (the kinetic-energy limit)
     std::vector<double> m_block;                ///< per-block partial sums (fixed block size)
     /// The engine's governor: probes of about 40 ms (see probe_seconds in system.cpp).
     static ThreadGovernor engine_governor();

@@ -4,10 +4,17 @@
 // all of them; beside busy processes a thread that waits at a barrier for a descheduled
 // partner makes every step pay a scheduling delay, and one thread is faster.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 
 namespace gran::dem {
+
+/// Below this many grains the engine runs serially, whatever --threads says: the threads
+/// cost more than they bring (and spin-waiting threads on a busy machine cost a lot). The
+/// results are the same either way.
+inline constexpr std::size_t parallel_min_grains = 2048;
+
 
 /// Probes one thread for a few steps, then all threads, and runs the faster for a
 /// stretch before probing again. A probe of all threads stops as soon as it cannot win
