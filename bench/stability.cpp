@@ -25,17 +25,25 @@ using namespace gran;
 
 namespace {
 
-double total_energy(const dem::System& s) { return s.obs.ke + s.obs.elastic; }
+double total_energy(const dem::System& s) { return s.observables().ke + s.observables().elastic; }
 
 /// Max relative energy error over a run of duration T (in units of the contact time scale).
 double energy_drift(const io::Configuration& c0, dem::Integrator integ, double dt_factor, double duration)
 {
     dem::System s;
-    s.p.mu = 0;
-    s.p.zeta = 0;
-    s.p.integrator = integ;
+    {
+        auto pq = s.params();
+        pq.mu = 0;
+        pq.zeta = 0;
+        pq.integrator = integ;
+        s.set_params(pq);
+    }
     double rmin = *std::min_element(c0.radius.begin(), c0.radius.end());
-    s.p.dt = dem::time_step_from_factor(dt_factor, rmin, s.p.k_n);
+    {
+        auto pq = s.params();
+        pq.dt = dem::time_step_from_factor(dt_factor, rmin, pq.k_n);
+        s.set_params(pq);
+    }
     io::Configuration c = c0;
     // Agitate the packing so that contacts open and close: random velocities of a
     // size that gives overlaps of a few per cent of a radius.
@@ -57,7 +65,7 @@ double energy_drift(const io::Configuration& c0, dem::Integrator integ, double d
     for (std::size_t i = 0; i < c.size(); ++i) { c.vx[i] -= px / mt; c.vy[i] -= py / mt; }
     s.load(c);
     const double e0 = total_energy(s);
-    const auto steps = static_cast<std::int64_t>(std::ceil(duration / s.p.dt));
+    const auto steps = static_cast<std::int64_t>(std::ceil(duration / s.params().dt));
     double worst = 0;
     for (std::int64_t k = 0; k < steps; ++k) {
         s.advance();

@@ -172,7 +172,7 @@ void BiaxialRun::start(const io::Configuration& c, const BiaxialPhysics& ph)
     if (ph.gamma_n && !(std::isfinite(*ph.gamma_n) && *ph.gamma_n >= 0))
         throw UsageError("--gamma-n must not be negative (got " + io::to_text(*ph.gamma_n) + ")");
     sys = System{};
-    sys.p = p;
+    sys.set_params(p);
     sys.load(c);
     if (ph.damping.value_or(Damping::per_pair) == Damping::rate) {
         // One rate for the whole run; by default the per-pair law's mean rate over the contacts
@@ -181,8 +181,10 @@ void BiaxialRun::start(const io::Configuration& c, const BiaxialPhysics& ph)
         if (!std::isfinite(g))
             throw Failure("--damping-mode rate: the configuration has no contacts to take the mean damping rate "
                           "over; give --gamma-n");
-        sys.p.damping = Damping::rate;
-        sys.p.gamma_n = g;
+        Params q = sys.params();
+        q.damping = Damping::rate;
+        q.gamma_n = g;
+        sys.set_params(q);
     }
     CellAxis& y = sys.cy;
     y.mode = CellAxis::Mode::strain_rate;
@@ -213,7 +215,7 @@ void BiaxialRun::resume(const std::string& path, const BiaxialPhysics& ph)
             throw UsageError(std::string("--") + option + " differs from the checkpoint " + display_name(path) +
                              " (physics options come from the checkpoint)");
     };
-    const Params& p = sys.p;
+    const Params& p = sys.params();
     conflict("mu", ph.mu && *ph.mu != p.mu);
     conflict("damping", ph.zeta && *ph.zeta != p.zeta);
     conflict("kn-level", ph.k_n && *ph.k_n * st.sigma3 != p.k_n);
@@ -232,7 +234,7 @@ void BiaxialRun::resume(const std::string& path, const BiaxialPhysics& ph)
 
 std::vector<double> BiaxialRun::row() const
 {
-    const Observables& o = sys.obs;
+    const Observables& o = sys.observables();
     const double e1 = eps1(), e2 = eps2();
     const double n = static_cast<double>(sys.size());
     return {static_cast<double>(sys.step), sys.time, e1, e2, e1 + e2, o.syy, o.sxx,
@@ -250,7 +252,7 @@ void BiaxialRun::write_curve(const std::string& path) const
 {
     io::Output out(path);
     io::TableWriter t(out.stream(), curve_columns);
-    const Params& p = sys.p;
+    const Params& p = sys.params();
     t.meta("n", std::vector<double>{static_cast<double>(sys.size())});
     t.meta("integrator", integrator_name(p.integrator));
     t.meta("dt", std::vector<double>{p.dt});
@@ -427,7 +429,7 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
                     line << "eps1 " << e << " of " << out.until << " (" << std::fixed << std::setprecision(1)
                          << 100 * frac << "%)" << std::defaultfloat << std::setprecision(4) << "  left "
                          << duration_text(frac > 0 ? secs * (1 - frac) / frac : 0) << "  tau "
-                         << (sys.obs.syy - st.sigma3) / st.sigma3 << "  epsv " << e + eps2() << "  "
+                         << (sys.observables().syy - st.sigma3) / st.sigma3 << "  epsv " << e + eps2() << "  "
                          << static_cast<double>(sys.step - step_begin) / secs << " steps/s";
                     if (omp_get_max_threads() > 1) line << "  threads " << sys.threads_last_step();
                     progress(line.str());

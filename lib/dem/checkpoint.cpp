@@ -131,7 +131,7 @@ std::string state_problem(const System& s, const SystemArrays& g, const BiaxialS
     auto finite = [](double v) { return std::isfinite(v); };
     auto positive = [](double v) { return std::isfinite(v) && v > 0; };
     auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
-    const Params& p = s.p;
+    const Params& p = s.params();
     for (auto [name, v] : {std::pair{"k_n", p.k_n}, {"dt", p.dt}, {"skin", p.skin}, {"max_overlap", p.max_overlap},
                            {"max_ke", p.max_ke}})
         if (!positive(v)) return field(name, "must be positive and finite (got " + io::to_text(v) + ")");
@@ -229,7 +229,7 @@ std::string state_problem(const System& s, const SystemArrays& g, const BiaxialS
             return field("imx/imy", "(image counter) is out of range (grain " + std::to_string(g.id[i]) + ")");
     for (std::size_t k = 0; k < g.pft.size(); ++k)
         if (!finite(g.pft[k])) return field("pft", "(tangential force) is not finite (pair " + std::to_string(k) + ")");
-    const Observables& o = s.obs;
+    const Observables& o = s.observables();
     for (auto [name, v] : {std::pair{"obs.sxx", o.sxx}, {"obs.syy", o.syy}, {"obs.sxy", o.sxy}, {"obs.sxx_c", o.sxx_c},
                            {"obs.syy_c", o.syy_c}, {"obs.sxy_c", o.sxy_c}, {"obs.ke", o.ke}, {"obs.elastic", o.elastic},
                            {"obs.sum_fn", o.sum_fn}, {"obs.sum_unbalanced", o.sum_unbalanced}})
@@ -272,7 +272,7 @@ std::string encode_checkpoint(const System& s, const BiaxialState& b)
     w.put(version);
     w.put(std::uint32_t{0});
     w.put(std::uint64_t{0}); // total size, patched below
-    params(io, s.p, version);
+    params(io, s.params(), version);
     w.put(s.xlo); w.put(s.ylo);
     axis(io, s.cx);
     axis(io, s.cy);
@@ -286,7 +286,7 @@ std::string encode_checkpoint(const System& s, const BiaxialState& b)
         w.vec(*v);
     w.put(g.build_Lx); w.put(g.build_Ly);
     w.vec(g.pi); w.vec(g.pj); w.vec(g.pft);
-    observables(io, s.obs);
+    observables(io, s.observables());
     w.put(g.rebuilds);
     // protocol
     w.put(b.inertial); w.put(b.sigma3); w.put(b.strain_rate);
@@ -326,8 +326,10 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
     std::memcpy(&stored, data.data() + data.size() - 8, 8);
     if (stored != io::checksum64(data.data(), data.size() - 8)) r.fail("checkpoint checksum mismatch (corrupt file)");
     r.d = data.substr(0, data.size() - 8);
-    params(io, s.p, ver);
-    if (static_cast<std::uint32_t>(s.p.integrator) > 1) r.fail("unknown integrator in checkpoint");
+    Params p;
+    params(io, p, ver);
+    if (static_cast<std::uint32_t>(p.integrator) > 1) r.fail("unknown integrator in checkpoint");
+    s.set_params(p);
     r.get(s.xlo); r.get(s.ylo);
     axis(io, s.cx);
     axis(io, s.cy);
@@ -346,7 +348,9 @@ void decode_checkpoint(std::string_view data, const std::string& source, System&
         r.vec(*v, n);
     r.get(g.build_Lx); r.get(g.build_Ly);
     r.vec(g.pi, np); r.vec(g.pj, np); r.vec(g.pft, np);
-    observables(io, s.obs);
+    Observables o;
+    observables(io, o);
+    s.restore_observables(o);
     r.get(g.rebuilds);
     r.get(b.inertial); r.get(b.sigma3); r.get(b.strain_rate);
     std::uint64_t nrows;

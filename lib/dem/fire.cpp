@@ -13,7 +13,7 @@ namespace {
 FireStatus status_of(const System& s, const FireGoal& g)
 {
     FireStatus st;
-    const Observables& ob = s.obs;
+    const Observables& ob = s.observables();
     st.stress_error = std::max(std::abs(ob.sxx_c / g.sigma3 - 1), std::abs(ob.syy_c / g.sigma3 - 1));
     const double n = static_cast<double>(s.size());
     st.force_ratio = ob.contacts && ob.sum_fn > 0
@@ -28,7 +28,7 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
                          const std::function<void(const FireStatus&)>& progress,
                          const volatile std::sig_atomic_t* stop)
 {
-    if (s.p.mu != 0 || s.p.zeta != 0) throw Failure("the FIRE minimiser needs mu = 0 and no damping");
+    if (s.params().mu != 0 || s.params().zeta != 0) throw Failure("the FIRE minimiser needs mu = 0 and no damping");
     const std::size_t n = s.size();
     // The grains' FIRE velocities live in the engine's velocities: the neighbour-list rebuild
     // permutes them with the grains, and with zeta = 0 and mu = 0 they do not enter the forces.
@@ -44,7 +44,7 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
         a_min = std::min(a_min, g.a);
         a_max = std::max(a_max, g.a);
     }
-    const double t0 = std::sqrt(1.0 / s.p.k_n); // sqrt(m / k_n), m = 1
+    const double t0 = std::sqrt(1.0 / s.params().k_n); // sqrt(m / k_n), m = 1
     const double step_limit = p.max_step * 2 * a_min, d_max = 2 * a_max;
     const double M = p.cell_mass;
     double dt = p.dt_start * t0;
@@ -93,8 +93,8 @@ FireStatus fire_minimise(System& s, const FireParams& p, const FireGoal& goal,
         const double* F_x = s.force_x().data();
         const double* F_y = s.force_y().data();
         // Generalised forces on the cell lengths: -dH/dL_a = L_b (sigma_aa - sigma3).
-        const double Gx = s.cy.L * (s.obs.sxx_c - goal.sigma3);
-        const double Gy = s.cx.L * (s.obs.syy_c - goal.sigma3);
+        const double Gx = s.cy.L * (s.observables().sxx_c - goal.sigma3);
+        const double Gy = s.cx.L * (s.observables().syy_c - goal.sigma3);
 
         // Power P = F . v (serial sums: the same for any thread count).
         double P = Gx * Vx + Gy * Vy;

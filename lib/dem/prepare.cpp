@@ -127,7 +127,7 @@ void prepare_md(System& s, const PrepareOptions& o, double dmean, PrepareResult&
         ++steps;
         if (stop && *stop) throw Interrupted(*stop, "interrupted at preparation step " + std::to_string(steps));
         if (steps % o.check_every) continue;
-        const Observables& ob = s.obs;
+        const Observables& ob = s.observables();
         serr = std::max(std::abs(ob.sxx / o.sigma3 - 1), std::abs(ob.syy / o.sigma3 - 1));
         ke_ratio = ob.ke / (static_cast<double>(n) * o.sigma3 * dmean * dmean);
         f_ratio = ob.contacts ? (ob.sum_unbalanced / static_cast<double>(n)) / (ob.sum_fn / static_cast<double>(ob.contacts)) : 1.0;
@@ -194,10 +194,11 @@ PrepareResult prepare(const PrepareOptions& o, const std::function<void(const st
     }
     const double dmean = dsum / static_cast<double>(n);
     System s;
-    s.p = o.params;
-    s.p.mu = 0;
-    if (o.method == PrepareMethod::fire) s.p.zeta = 0; // a minimiser has no dynamics to damp
-    s.p.dt = time_step_from_factor(o.dt_factor, rmin, s.p.k_n);
+    Params p = o.params;
+    p.mu = 0;
+    if (o.method == PrepareMethod::fire) p.zeta = 0; // a minimiser has no dynamics to damp
+    p.dt = time_step_from_factor(o.dt_factor, rmin, p.k_n);
+    s.set_params(p);
     s.load(gas);
     PrepareResult res;
     if (o.method == PrepareMethod::fire) prepare_fire(s, o, res, progress, stop);
@@ -211,9 +212,9 @@ PrepareResult prepare(const PrepareOptions& o, const std::function<void(const st
     c.timestep = 0;
     c.time = 0;
     res.packing_fraction = grain_area(s) / c.box.area();
-    res.coordination = 2.0 * static_cast<double>(s.obs.contacts) / static_cast<double>(n);
-    res.sxx = s.obs.sxx;
-    res.syy = s.obs.syy;
+    res.coordination = 2.0 * static_cast<double>(s.observables().contacts) / static_cast<double>(n);
+    res.sxx = s.observables().sxx;
+    res.syy = s.observables().syy;
     return res;
 }
 

@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -24,9 +23,6 @@ using namespace layout;
 constexpr std::size_t pair_block = 2048;
 constexpr std::size_t grain_block = 1024;
 constexpr int nvals = 10;
-// The thread governor's probes: about 40 ms of one-thread steps, at most 48 steps (N = 10 000:
-// 48 steps of 0.3 ms; N = 200 000: 8 steps of 18 ms, where 48 would be almost a second).
-constexpr double probe_seconds = 0.04;
 static_assert(grain_block % chunk == 0, "grain blocks hold whole chunks");
 
 template <class T> void permute(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& tmp)
@@ -46,18 +42,6 @@ std::string number(double v)
 }
 
 } // namespace
-
-namespace {
-bool adaptive_threads = true;
-}
-
-void set_threads(int t)
-{
-    if (t < 1) throw UsageError("--threads must be at least 1");
-    omp_set_num_threads(t);
-}
-
-void set_adaptive_threads(bool on) { adaptive_threads = on; }
 
 Integrator integrator_from_name(const std::string& name)
 {
@@ -112,8 +96,9 @@ void System::load(const io::Configuration& c)
         g.vy = c.has_velocities ? c.vy[i] : 0.0;
         g.w = c.has_velocities ? c.omega[i] : 0.0;
     }
-    m_integ = GearPC3{};
-    std::visit([&](auto& integ) { integ.resize(n); }, m_integ);
+    Derivatives zero;
+    for (auto* v : {&zero.ax, &zero.ay, &zero.aw, &zero.jx, &zero.jy, &zero.jw}) v->assign(n, 0.0);
+    use_integrator(std::move(zero));
     m_list = NeighbourList{};
     m_nt = omp_get_max_threads();
     rebuild();
@@ -169,13 +154,6 @@ void System::momentum(double& px, double& py) const
     }
 }
 
-ThreadGovernor System::engine_governor()
-{
-    ThreadGovernor g;
-    g.set_probe_time(probe_seconds);
-    return g;
-}
-
 int System::threads_last_step() const { return size() >= parallel_min_grains ? m_nt : 1; }
 
 void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
@@ -184,7 +162,7 @@ void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
     m_g[i].inv_I = inv_I;
     m_mass[i] = 1.0 / inv_m;
     m_inertia[i] = 1.0 / inv_I;
-    m_eta_k_n = -1; // the pair damping depends on the masses
+    m_damping_stale = true; // the pair damping depends on the masses (refreshed once, at the next evaluation)
 }
 
 SystemArrays System::save_arrays() const
@@ -231,9 +209,7 @@ void System::restore_arrays(SystemArrays&& s)
         g.a = s.a[i]; g.inv_m = s.inv_m[i]; g.inv_I = s.inv_I[i];
         g.sx = s.sx[i]; g.sy = s.sy[i]; g.vx = s.vx[i]; g.vy = s.vy[i]; g.w = s.w[i];
     }
-    if (p.integrator == Integrator::gear) m_integ = GearPC3{};
-    else m_integ = VelocityVerlet{};
-    std::visit([&](auto& integ) { integ.restore(std::move(s.d)); }, m_integ);
+    use_integrator(std::move(s.d));
     m_list.restore(m_g, std::move(s.pi), std::move(s.pj), std::move(s.pft), std::move(s.bsx), std::move(s.bsy),
                    s.build_Lx, s.build_Ly, s.rebuilds);
     pairs_changed();
@@ -260,7 +236,7 @@ void System::rebuild()
         if (f != 0) { g.sy -= f; m_imy[i] += static_cast<std::int32_t>(f); }
         if (g.sy >= 1) { g.sy -= 1; m_imy[i] += 1; }
     }
-    m_list.rebuild(m_g, cx.L, cy.L, p.skin, p.sort, m_nt, [&](const std::vector<std::int32_t>& order) {
+    m_list.rebuild(m_g, cx.L, cy.L, m_p.skin, m_p.sort, m_nt, [&](const std::vector<std::int32_t>& order) {
         std::vector<std::int64_t> tl;
         std::vector<std::int32_t> ti;
         std::vector<Grain> tg;
@@ -298,16 +274,13 @@ void System::refresh_damping()
     const std::size_t np = m_list.size();
     const std::int32_t *PI = m_list.first().data(), *PJ = m_list.second().data();
     m_peta.resize(np);
-    if (p.damping == Damping::rate) {
-        for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta_rate(p.gamma_n, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
+    if (m_p.damping == Damping::rate) {
+        for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta_rate(m_p.gamma_n, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
     } else {
-        const double eta0 = 2 * p.zeta * std::sqrt(p.k_n);
+        const double eta0 = 2 * m_p.zeta * std::sqrt(m_p.k_n);
         for (std::size_t k = 0; k < np; ++k) m_peta[k] = damping_eta(eta0, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
     }
-    m_eta_k_n = p.k_n;
-    m_eta_zeta = p.zeta;
-    m_eta_gamma_n = p.gamma_n;
-    m_eta_mode = p.damping;
+    m_damping_stale = false;
 }
 
 void System::refresh_net_forces() const
@@ -350,7 +323,7 @@ double System::mean_pair_damping_rate() const
     const std::int32_t *PI = m_list.first().data(), *PJ = m_list.second().data();
     for (std::size_t k = 0; k < m_list.size(); ++k) {
         if (m_pflag[k] == 0) continue;
-        sum += damping_rate_per_pair(p.zeta, p.k_n, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
+        sum += damping_rate_per_pair(m_p.zeta, m_p.k_n, m_g[PI[k]].inv_m, m_g[PJ[k]].inv_m);
         ++count;
     }
     return count ? sum / static_cast<double>(count) : std::nan("");
@@ -358,7 +331,7 @@ double System::mean_pair_damping_rate() const
 
 void System::check_rebuild(double max_disp2)
 {
-    if (m_list.stale(max_disp2, cx.L, cy.L, p.skin)) rebuild();
+    if (m_list.stale(max_disp2, cx.L, cy.L, m_p.skin)) rebuild();
 }
 
 void System::refresh_forces()
@@ -379,14 +352,13 @@ void System::refresh_forces()
 template <class Corr> void System::compute_forces(bool advance_history, Corr&& corr)
 {
     const std::size_t n = size(), np = m_list.size();
-    if (p.k_n != m_eta_k_n || p.zeta != m_eta_zeta || p.damping != m_eta_mode || p.gamma_n != m_eta_gamma_n)
-        refresh_damping();
+    if (m_damping_stale) refresh_damping();
     const double Lx = cx.L, Ly = cy.L;
     // Affine rate h' h^-1 of the cell: enters every relative velocity, across the boundary or not.
     const double ex = cx.L1 / Lx, ey = cy.L1 / Ly;
-    const double k_n = p.k_n, k_t = p.k_n * p.kt_ratio, mu = p.mu;
-    const double dt = advance_history ? p.dt : 0.0;
-    const double lim = p.max_overlap;
+    const double k_n = m_p.k_n, k_t = m_p.k_n * m_p.kt_ratio, mu = m_p.mu;
+    const double dt = advance_history ? m_p.dt : 0.0;
+    const double lim = m_p.max_overlap;
     const std::size_t nbp = (np + pair_block - 1) / pair_block, nbg = (n + grain_block - 1) / grain_block;
     m_block.assign((nbp + nbg) * nvals, 0.0);
     double* bp = m_block.data();
@@ -590,24 +562,36 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     o.sxx = o.sxx_c + kxx / area;
     o.syy = o.syy_c + kyy / area;
     o.sxy = o.sxy_c + kxy / area;
-    o.ke = advance_history ? ke : obs.ke;
-    obs = o;
+    o.ke = advance_history ? ke : m_obs.ke;
+    m_obs = o;
 }
 
-void System::start_integrator()
+void System::set_params(const Params& p)
 {
-    const bool gear = p.integrator == Integrator::gear;
-    if (gear != std::holds_alternative<GearPC3>(m_integ)) {
-        if (gear) m_integ = GearPC3{};
-        else m_integ = VelocityVerlet{};
-        std::visit([&](auto& integ) { integ.resize(size()); }, m_integ);
+    const bool switch_integrator = p.integrator != m_p.integrator;
+    m_p = p;
+    if (switch_integrator) {
+        // The accelerations carry over; Gear's third derivatives start at zero.
+        Derivatives d = std::visit([](const auto& integ) { return integ.save(); }, m_integ);
+        std::fill(d.jx.begin(), d.jx.end(), 0.0);
+        std::fill(d.jy.begin(), d.jy.end(), 0.0);
+        std::fill(d.jw.begin(), d.jw.end(), 0.0);
+        use_integrator(std::move(d));
     }
+    refresh_damping();
+}
+
+void System::use_integrator(Derivatives&& d)
+{
+    // The one place that chooses the integrator's type; every step then dispatches once on it.
+    if (m_p.integrator == Integrator::gear) m_integ = GearPC3{};
+    else m_integ = VelocityVerlet{};
+    std::visit([&](auto& integ) { integ.restore(std::move(d)); }, m_integ);
 }
 
 void System::initial_forces()
 {
     m_nt = omp_get_max_threads();
-    start_integrator();
     compute_forces(false, nullptr);
     const std::size_t n = size();
     std::visit([&](auto& integ) {
@@ -618,57 +602,31 @@ void System::initial_forces()
     }, m_integ);
     double ke = 0;
     for (const Grain& g : m_g) ke += 0.5 * ((g.vx * g.vx + g.vy * g.vy) / g.inv_m + g.w * g.w / g.inv_I);
-    obs.ke = ke;
+    m_obs.ke = ke;
     auto init_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
         if (c.mode == CellAxis::Mode::stress_mass) c.L2 = other.L * (sigma - c.target) / c.mass;
         else c.L2 = 0;
         c.L3 = 0;
     };
-    init_axis(cx, cy, obs.sxx);
-    init_axis(cy, cx, obs.syy);
+    init_axis(cx, cy, m_obs.sxx);
+    init_axis(cy, cx, m_obs.syy);
 }
 
 // ------------------------------------------------------------------ time step
 
 void System::advance()
 {
-    if (std::holds_alternative<GearPC3>(m_integ) != (p.integrator == Integrator::gear)) {
-        // A change of integrator: carry the accelerations over (Gear's j starts at zero).
-        Derivatives d = std::visit([](const auto& integ) { return integ.save(); }, m_integ);
-        std::fill(d.jx.begin(), d.jx.end(), 0.0);
-        std::fill(d.jy.begin(), d.jy.end(), 0.0);
-        std::fill(d.jw.begin(), d.jw.end(), 0.0);
-        if (p.integrator == Integrator::gear) m_integ = GearPC3{};
-        else m_integ = VelocityVerlet{};
-        std::visit([&](auto& integ) { integ.restore(std::move(d)); }, m_integ);
-    }
-    // Threads: all that were asked for, or (adaptive) whichever of one and all is faster
-    // right now, measured by the governor. The results do not depend on it.
-    const int max_threads = omp_get_max_threads();
-    const bool govern = adaptive_threads && max_threads > 1 && size() >= parallel_min_grains;
-    if (govern) {
-        m_gov.set_max(max_threads);
-        const int nt = m_gov.threads();
-        // A one-thread probe right after steps on more threads: end OpenMP's worker threads
-        // first. Left alone, an idle worker spins for about 5 ms (GOMP's default spin count)
-        // and, beside busy processes, takes the core from this thread: the probe measured
-        // 640-720 us per step instead of 300 (N = 10 000), and all threads then won against
-        // it. The next step on more threads starts them again (beside busy processes the
-        // new worker waits about 20 ms for a core, which cuts that probe short at once).
-        if (nt == 1 && m_nt > 1 && m_gov.probing_one()) omp_pause_resource_all(omp_pause_soft);
-        m_nt = nt;
-    } else {
-        m_nt = max_threads;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
+    // Threads: all that were asked for, or whichever of one and all is faster right now
+    // (dem/threads.hpp). The results do not depend on it.
+    m_nt = m_threads.begin(size(), m_nt);
     std::visit([&](auto& integ) { step_with(integ); }, m_integ);
-    if (govern) m_gov.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    m_threads.end();
 }
 
 template <class Integ> void System::step_with(Integ& integ)
 {
     const std::size_t n = size();
-    StepConstants k = step_constants(p.dt, 1.0, 1.0);
+    StepConstants k = step_constants(m_p.dt, 1.0, 1.0);
     const double dt = k.dt;
 
     // Cell: the protocol's law, or the integrator for an edge with a cell mass.
@@ -690,8 +648,8 @@ template <class Integ> void System::step_with(Integ& integ)
         }
         }
     };
-    predict_axis(cx, obs.sxx);
-    predict_axis(cy, obs.syy);
+    predict_axis(cx, m_obs.sxx);
+    predict_axis(cy, m_obs.syy);
     const double Lx = cx.L, Ly = cy.L;
     k.ilx = 1.0 / Lx;
     k.ily = 1.0 / Ly;
@@ -720,7 +678,7 @@ template <class Integ> void System::step_with(Integ& integ)
     check_rebuild(max_disp2);
     compute_forces(true, [&integ, &k](MotionArrays g, std::size_t i0, int m, const double* gx, const double* gy,
                                       const double* gw) { integ.correct(g, i0, m, gx, gy, gw, k); });
-    const double ke = obs.ke;
+    const double ke = m_obs.ke;
 
     auto correct_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
         if (c.mode != CellAxis::Mode::stress_mass) return;
@@ -730,10 +688,10 @@ template <class Integ> void System::step_with(Integ& integ)
     };
     // Both axes use the stresses of this evaluation; the y edge is corrected with the
     // x edge's predicted length (the predicted state is where the stress was measured).
-    correct_axis(cx, cy, obs.sxx);
-    correct_axis(cy, cx, obs.syy);
+    correct_axis(cx, cy, m_obs.sxx);
+    correct_axis(cy, cx, m_obs.syy);
 
-    if (!std::isfinite(ke) || ke > p.max_ke * p.k_n * 4 * m_amin * m_amin * static_cast<double>(n)) {
+    if (!std::isfinite(ke) || ke > m_p.max_ke * m_p.k_n * 4 * m_amin * m_amin * static_cast<double>(n)) {
         // Name the fastest grain.
         std::size_t worst = 0;
         double vmax = -1;

@@ -18,12 +18,6 @@
 
 namespace gran::dem {
 
-/// Number of OpenMP threads used by the engine (results do not depend on it); t >= 1.
-void set_threads(int t);
-/// On (the default): each System runs its steps on one thread or on all, whichever its
-/// ThreadGovernor measures to be faster (dem/threads.hpp); off: always on all.
-void set_adaptive_threads(bool on);
-
 /// Parse "gear" / "verlet"; throws UsageError.
 Integrator integrator_from_name(const std::string& name);
 const char* integrator_name(Integrator integrator);
@@ -107,16 +101,23 @@ struct SystemArrays {
 /// consistent by the setters.
 class System {
 public:
-    /// Parameters; k_n, zeta, damping and gamma_n may change between steps (the pair damping follows);
-    /// a change of integrator takes effect at the next initial_forces() or advance()
-    /// (the accelerations carry over, Gear's third derivatives start at zero).
-    Params p;
+    /// The cell and the clock: the protocol's to drive (nothing is derived from them between
+    /// steps; a minimiser that moves an edge calls refresh_forces()).
     double xlo = 0, ylo = 0;     ///< fixed lower corner of the cell
     CellAxis cx, cy;
     Box reference;               ///< strain origin
     std::int64_t step = 0;
     double time = 0;
-    Observables obs;
+
+    /// The parameters. Any of them may change between steps: set_params() refreshes what
+    /// derives from them at once (the pair damping; a new integrator takes the accelerations
+    /// over, Gear's third derivatives starting at zero). Set them before load() or a restore.
+    const Params& params() const { return m_p; }
+    void set_params(const Params& p);
+    /// The quantities of the last force evaluation and corrector pass.
+    const Observables& observables() const { return m_obs; }
+    /// For a checkpoint's restore only: the observables saved with the state.
+    void restore_observables(const Observables& o) { m_obs = o; }
 
     std::size_t size() const { return m_id.size(); }
     Box box() const { return {xlo, xlo + cx.L, ylo, ylo + cy.L}; }
@@ -164,7 +165,7 @@ public:
     const std::vector<std::int32_t>& image_y() const { return m_imy; }
     std::int64_t rebuilds() const { return m_list.rebuilds(); }
     /// The thread governor's record (steps on one thread, on all).
-    const ThreadGovernor& thread_governor() const { return m_gov; }
+    const ThreadGovernor& thread_governor() const { return m_threads.governor(); }
     /// Threads the last step ran on (1 below the size where the engine runs serially).
     int threads_last_step() const;
 
@@ -198,8 +199,11 @@ private:
     void refresh_damping();
     void check_rebuild(double max_disp2);
     void fail_instability(const std::string& what) const;
-    void start_integrator();
+    /// Makes the integrator of params().integrator with state d.
+    void use_integrator(Derivatives&& d);
 
+    Params m_p;
+    Observables m_obs;
     std::vector<Grain> m_g;
     std::vector<std::int64_t> m_id;
     std::vector<std::int32_t> m_type, m_imx, m_imy;
@@ -211,17 +215,13 @@ private:
     mutable bool m_net_stale = false;
     void refresh_net_forces() const;
     std::vector<double> m_peta;                 ///< per-pair damping eta (2 zeta sqrt(m_ij k_n) or m_ij gamma_n)
-    double m_eta_k_n = -1, m_eta_zeta = -1;     ///< the parameters m_peta was computed with
-    double m_eta_gamma_n = -1;
-    Damping m_eta_mode = Damping::per_pair;
+    bool m_damping_stale = false;               ///< a mass changed since m_peta was computed
     std::vector<double> m_mass, m_inertia;      ///< 1/inv_m, 1/inv_I (no divisions in the loops)
     std::vector<std::uint8_t> m_pflag;          ///< 1 contact, 2 sliding
     std::vector<double> m_incx, m_incy, m_inct; ///< per slot: force on the grain, tangential force
     double m_amin = 0;                          ///< smallest radius (the kinetic-energy limit)
     std::vector<double> m_block;                ///< per-block partial sums (fixed block size)
-    /// The engine's governor: probes of about 40 ms (see probe_seconds in system.cpp).
-    static ThreadGovernor engine_governor();
-    ThreadGovernor m_gov = engine_governor();
+    StepThreads m_threads;
     int m_nt = 1;                               ///< threads of the parallel loops in this step
 };
 

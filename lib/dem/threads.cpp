@@ -1,10 +1,54 @@
 #include "dem/threads.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.hpp"
+
 namespace gran::dem {
+
+namespace {
+bool adaptive_threads = true;
+// The engine's probes: about 40 ms of one-thread steps, at most 48 steps (N = 10 000:
+// 48 steps of 0.3 ms; N = 200 000: 8 steps of 18 ms, where 48 would be almost a second).
+constexpr double probe_seconds = 0.04;
+} // namespace
+
+void set_threads(int t)
+{
+    if (t < 1) throw UsageError("--threads must be at least 1");
+    omp_set_num_threads(t);
+}
+
+void set_adaptive_threads(bool on) { adaptive_threads = on; }
+
+StepThreads::StepThreads() { m_gov.set_probe_time(probe_seconds); }
+
+int StepThreads::begin(std::size_t grains, int previous)
+{
+    const int max_threads = omp_get_max_threads();
+    m_govern = adaptive_threads && max_threads > 1 && grains >= parallel_min_grains;
+    if (!m_govern) return max_threads;
+    m_gov.set_max(max_threads);
+    const int nt = m_gov.threads();
+    // A one-thread probe right after steps on more threads: end OpenMP's worker threads
+    // first. Left alone, an idle worker spins for about 5 ms (GOMP's default spin count)
+    // and, beside busy processes, takes the core from this thread: the probe measured
+    // 640-720 us per step instead of 300 (N = 10 000), and all threads then won against
+    // it. The next step on more threads starts them again (beside busy processes the
+    // new worker waits about 20 ms for a core, which cuts that probe short at once).
+    if (nt == 1 && previous > 1 && m_gov.probing_one()) omp_pause_resource_all(omp_pause_soft);
+    m_t0 = std::chrono::steady_clock::now();
+    return nt;
+}
+
+void StepThreads::end()
+{
+    if (m_govern) m_gov.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count());
+}
 
 void ThreadGovernor::set_max(int t)
 {

@@ -4,6 +4,7 @@
 // all of them; beside busy processes a thread that waits at a barrier for a descheduled
 // partner makes every step pay a scheduling delay, and one thread is faster.
 #pragma once
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -14,6 +15,12 @@ namespace gran::dem {
 /// cost more than they bring (and spin-waiting threads on a busy machine cost a lot). The
 /// results are the same either way.
 inline constexpr std::size_t parallel_min_grains = 2048;
+
+/// Number of OpenMP threads used by the engine (results do not depend on it); t >= 1.
+void set_threads(int t);
+/// On (the default): each System runs its steps on one thread or on all, whichever its
+/// ThreadGovernor measures to be faster; off: always on all.
+void set_adaptive_threads(bool on);
 
 
 /// Probes one thread for a few steps, then all threads, and runs the faster for a
@@ -82,6 +89,24 @@ private:
     std::int64_t m_single = 0, m_multi = 0, m_busy_probes = 0;
     WaitClock m_wait_clock;
     double m_wait_start = -1; ///< the wait clock when the one-thread probe's counted steps began
+};
+
+/// The engine's use of its governor, around each time step: begin() gives the threads for
+/// the step (all that OpenMP may use; or, adaptive and at least parallel_min_grains grains,
+/// the governor's choice, with OpenMP's idle workers ended before a one-thread probe that
+/// follows steps on more threads), end() records the step's wall time.
+class StepThreads {
+public:
+    StepThreads();
+    /// grains: the system's size; previous: the threads its last parallel loops ran on.
+    int begin(std::size_t grains, int previous);
+    void end();
+    const ThreadGovernor& governor() const { return m_gov; }
+
+private:
+    ThreadGovernor m_gov;
+    bool m_govern = false;
+    std::chrono::steady_clock::time_point m_t0;
 };
 
 } // namespace gran::dem

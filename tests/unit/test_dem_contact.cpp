@@ -46,21 +46,25 @@ Collision collide(Integrator integ, double zeta, double dt_factor)
     auto c = two_disks(20, 5, 10, 0.5, 6.05, 10, 0.5);
     c.vx = {v0 / 2, -v0 / 2};
     System s;
-    s.p.k_n = 1000;
-    s.p.zeta = zeta;
-    s.p.mu = 0;
-    s.p.integrator = integ;
     const double m = M_PI * 0.25;
-    s.p.dt = dt_factor * std::sqrt(m / s.p.k_n);
+    {
+        auto pq = s.params();
+        pq.k_n = 1000;
+        pq.zeta = zeta;
+        pq.mu = 0;
+        pq.integrator = integ;
+        pq.dt = dt_factor * std::sqrt(m / pq.k_n);
+        s.set_params(pq);
+    }
     s.load(c);
     bool in_contact = false, done = false;
     double t_start = 0, t_end = 0;
     for (int k = 0; k < 200000 && !done; ++k) {
         s.advance();
-        bool now = s.obs.contacts > 0 && s.obs.sum_fn > 0;
-        if (now && !in_contact) t_start = s.time - s.p.dt / 2;
+        bool now = s.observables().contacts > 0 && s.observables().sum_fn > 0;
+        if (now && !in_contact) t_start = s.time - s.params().dt / 2;
         if (!now && in_contact) {
-            t_end = s.time - s.p.dt / 2;
+            t_end = s.time - s.params().dt / 2;
             done = true;
         }
         in_contact = now;
@@ -115,9 +119,13 @@ TEST_CASE("a contact across the periodic boundary acts exactly like one inside t
     }
     auto run = [&](const io::Configuration& c, bool deform) {
         System s;
-        s.p.mu = 0.5;
-        s.p.zeta = 0.5;
-        s.p.dt = 1e-3;
+        {
+            auto pq = s.params();
+            pq.mu = 0.5;
+            pq.zeta = 0.5;
+            pq.dt = 1e-3;
+            s.set_params(pq);
+        }
         s.load(c);
         if (deform) {
             s.cy.mode = CellAxis::Mode::strain_rate;
@@ -134,8 +142,8 @@ TEST_CASE("a contact across the periodic boundary acts exactly like one inside t
     for (bool deform : {false, true}) {
         System a = run(across, deform), b = run(inside, deform);
         INFO("deforming " << deform);
-        REQUIRE(a.obs.contacts == 1);
-        REQUIRE(b.obs.contacts == 1);
+        REQUIRE(a.observables().contacts == 1);
+        REQUIRE(b.observables().contacts == 1);
         for (std::int64_t id : {1, 2}) {
             const std::size_t i = at(a, id), j = at(b, id);
             // Same physics; only the rounding of positions far from the origin differs.
@@ -145,8 +153,8 @@ TEST_CASE("a contact across the periodic boundary acts exactly like one inside t
             CHECK(a.grain(i).vx == Approx(b.grain(j).vx).epsilon(1e-9));
             CHECK(a.grain(i).w == Approx(b.grain(j).w).epsilon(1e-9));
         }
-        CHECK(a.obs.sxx == Approx(b.obs.sxx).epsilon(1e-9));
-        CHECK(a.obs.sxy == Approx(b.obs.sxy).epsilon(1e-9));
+        CHECK(a.observables().sxx == Approx(b.observables().sxx).epsilon(1e-9));
+        CHECK(a.observables().sxy == Approx(b.observables().sxy).epsilon(1e-9));
     }
 }
 
@@ -158,8 +166,12 @@ TEST_CASE("under a purely affine deformation the damping and tangential forces f
     SECTION("normal damping from the affine approach velocity")
     {
         System s;
-        s.p.zeta = 0.4;
-        s.p.mu = 0.5;
+        {
+            auto pq = s.params();
+            pq.zeta = 0.4;
+            pq.mu = 0.5;
+            s.set_params(pq);
+        }
         s.load(c);
         s.cx.L1 = ex * L;
         s.cy.L1 = ey * L;
@@ -177,19 +189,23 @@ TEST_CASE("under a purely affine deformation the damping and tangential forces f
     SECTION("tangential spring increment from the affine shear velocity")
     {
         System s;
-        s.p.zeta = 0;
-        s.p.mu = 10; // no slip
-        s.p.dt = 1e-3;
-        s.p.integrator = Integrator::verlet;
+        {
+            auto pq = s.params();
+            pq.zeta = 0;
+            pq.mu = 10; // no slip
+            pq.dt = 1e-3;
+            pq.integrator = Integrator::verlet;
+            s.set_params(pq);
+        }
         s.load(c);
         // Immovable grains: only the cell moves them (affinely).
         for (std::size_t i = 0; i < s.size(); ++i) s.set_inverse_mass(i, 1e-300, 1e-300);
         s.cx.mode = CellAxis::Mode::strain_rate;
         s.cx.L_ref = L;
-        s.cx.de = -ex * s.p.dt;
+        s.cx.de = -ex * s.params().dt;
         s.cy.mode = CellAxis::Mode::strain_rate;
         s.cy.L_ref = L;
-        s.cy.de = -ey * s.p.dt;
+        s.cy.de = -ey * s.params().dt;
         s.initial_forces();
         s.advance();
         const double Lx = s.cx.L, Ly = s.cy.L;
@@ -197,7 +213,7 @@ TEST_CASE("under a purely affine deformation the damping and tangential forces f
         const double r = std::hypot(dx, dy), nx = dx / r, ny = dy / r;
         const double erx = s.cx.L1 / Lx, ery = s.cy.L1 / Ly;
         const double v_t = -(erx * dx) * ny + (ery * dy) * nx;
-        const double f_t = 1000 * v_t * s.p.dt; // k_t = k_n
+        const double f_t = 1000 * v_t * s.params().dt; // k_t = k_n
         const double f_n = 1000 * (1 - r);
         const double sign = s.ids()[s.pair_i()[0]] == 1 ? 1 : -1;
         const double Fx = sign * s.pair_fx()[0], Fy = sign * s.pair_fy()[0];
@@ -213,11 +229,15 @@ TEST_CASE("a steadily sliding contact reaches the Coulomb limit and stays on it"
     auto c = two_disks(L, 5.0, 5.0, 0.5, 5.995, 5.0, 0.5); // overlap 5e-3, normal along x
     c.vy = {0, vt};                                        // j slides along +y = +t
     System s;
-    s.p.zeta = 0;
-    s.p.mu = mu;
-    s.p.dt = dt;
-    s.p.integrator = Integrator::verlet;
-    s.p.max_ke = 1e300;
+    {
+        auto pq = s.params();
+        pq.zeta = 0;
+        pq.mu = mu;
+        pq.dt = dt;
+        pq.integrator = Integrator::verlet;
+        pq.max_ke = 1e300;
+        s.set_params(pq);
+    }
     s.load(c);
     for (std::size_t i = 0; i < s.size(); ++i) s.set_inverse_mass(i, 1e-12, 1e-12); // velocities stay as set (to 1e-16 per step)
     const double sign = s.ids()[s.pair_i()[0]] == 1 ? 1 : -1;
@@ -242,7 +262,7 @@ TEST_CASE("a steadily sliding contact reaches the Coulomb limit and stays on it"
     // mu f_n = 0.3 * 5 = 1.5 reached after 1.5 / (k_t vt dt) = 30 steps
     CHECK(steps_to_slide >= 29);
     CHECK(steps_to_slide <= 32);
-    CHECK(s.obs.sliding == 1);
+    CHECK(s.observables().sliding == 1);
 }
 
 TEST_CASE("a homogeneously compressed rectangular lattice has the analytic stress", "[dem][stress]")
@@ -263,10 +283,10 @@ TEST_CASE("a homogeneously compressed rectangular lattice has the analytic stres
     System s;
     s.load(c);
     // One x contact and one y contact per grain; sigma_xx = k delta_x a_x N / (N a_x a_y).
-    CHECK(s.obs.contacts == 2 * nx * ny);
-    CHECK(s.obs.sxx == Approx(1000 * (1 - ax) / ay).epsilon(1e-12));
-    CHECK(s.obs.syy == Approx(1000 * (1 - ay) / ax).epsilon(1e-12));
-    CHECK(std::abs(s.obs.sxy) < 1e-12);
+    CHECK(s.observables().contacts == 2 * nx * ny);
+    CHECK(s.observables().sxx == Approx(1000 * (1 - ax) / ay).epsilon(1e-12));
+    CHECK(s.observables().syy == Approx(1000 * (1 - ay) / ax).epsilon(1e-12));
+    CHECK(std::abs(s.observables().sxy) < 1e-12);
     // Every grain is balanced.
     for (std::size_t i = 0; i < s.size(); ++i) {
         // contact forces are 5 and 10: rounding of the positions leaves ~1e-12
@@ -286,18 +306,22 @@ TEST_CASE("with --damping-mode rate the engine's head-on collisions are damped a
             auto c = two_disks(20, 5, 10, r1, 5 + r1 + r2 + 0.05, 10, r2);
             c.vx = {v0 * m2 / (m1 + m2), -v0 * m1 / (m1 + m2)}; // zero momentum
             System s;
-            s.p.k_n = k_n;
-            s.p.zeta = 0.7; // not used in rate mode
-            s.p.damping = Damping::rate;
-            s.p.gamma_n = gamma_n;
-            s.p.mu = 0;
-            s.p.integrator = integ;
-            s.p.dt = dtf * std::sqrt(M_PI * 0.25 / k_n);
+            {
+                auto pq = s.params();
+                pq.k_n = k_n;
+                pq.zeta = 0.7; // not used in rate mode
+                pq.damping = Damping::rate;
+                pq.gamma_n = gamma_n;
+                pq.mu = 0;
+                pq.integrator = integ;
+                pq.dt = dtf * std::sqrt(M_PI * 0.25 / k_n);
+                s.set_params(pq);
+            }
             s.load(c);
             bool in_contact = false, done = false;
             for (int k = 0; k < 400000 && !done; ++k) {
                 s.advance();
-                const bool now = s.obs.contacts > 0 && s.obs.sum_fn > 0;
+                const bool now = s.observables().contacts > 0 && s.observables().sum_fn > 0;
                 done = in_contact && !now;
                 in_contact = now;
             }

@@ -38,13 +38,13 @@ TEST_CASE("the default time step factor is 0.1 for Gear and 0.3 for Verlet", "[d
 {
     dem::BiaxialRun gear, verlet, chosen;
     gear.start(four_disks(), {});
-    REQUIRE(gear.sys.p.dt == Approx(expected_dt(0.1)).epsilon(1e-14));
+    REQUIRE(gear.sys.params().dt == Approx(expected_dt(0.1)).epsilon(1e-14));
     dem::BiaxialPhysics v;
     v.integrator = dem::Integrator::verlet;
     verlet.start(four_disks(), v);
-    REQUIRE(verlet.sys.p.dt == Approx(expected_dt(0.3)).epsilon(1e-14));
+    REQUIRE(verlet.sys.params().dt == Approx(expected_dt(0.3)).epsilon(1e-14));
     // An explicit factor wins over the integrator's default.
     v.dt_factor = 0.05;
     chosen.start(four_disks(), v);
-    REQUIRE(chosen.sys.p.dt == Approx(expected_dt(0.05)).epsilon(1e-14));
+    REQUIRE(chosen.sys.params().dt == Approx(expected_dt(0.05)).epsilon(1e-14));
 }

@@ -48,7 +48,7 @@ io::Configuration moving_gas(std::size_t n, std::uint64_t seed, double phi, doub
     return c;
 }
 
-double total_energy(const System& s) { return s.obs.ke + s.obs.elastic; }
+double total_energy(const System& s) { return s.observables().ke + s.observables().elastic; }
 
 /// Bitwise equality of the full state.
 bool same_state(const System& a, const System& b)
@@ -57,17 +57,21 @@ bool same_state(const System& a, const System& b)
     return u.id == v.id && u.sx == v.sx && u.sy == v.sy && u.vx == v.vx && u.vy == v.vy && u.w == v.w &&
            u.d.ax == v.d.ax && u.d.jx == v.d.jx && u.d.jw == v.d.jw && u.pi == v.pi && u.pj == v.pj &&
            u.pft == v.pft && u.imx == v.imx && u.bsx == v.bsx && a.cx.L == b.cx.L && a.cx.L1 == b.cx.L1 &&
-           a.cy.L == b.cy.L && a.step == b.step && a.obs.sxx == b.obs.sxx;
+           a.cy.L == b.cy.L && a.step == b.step && a.observables().sxx == b.observables().sxx;
 }
 
 /// A loaded, compressed, frictional system driven like the biaxial test.
 System driven(Integrator integ, std::size_t n = 3000)
 {
     System s;
-    s.p.mu = 0.5;
-    s.p.zeta = 0.3;
-    s.p.integrator = integ;
-    s.p.dt = 2e-3;
+    {
+        auto pq = s.params();
+        pq.mu = 0.5;
+        pq.zeta = 0.3;
+        pq.integrator = integ;
+        pq.dt = 2e-3;
+        s.set_params(pq);
+    }
     s.load(moving_gas(n, 11, 0.5, 0.5));
     s.cy.mode = CellAxis::Mode::strain_rate;
     s.cy.L_ref = s.cy.L;
@@ -94,7 +98,7 @@ TEST_CASE("the cell list finds exactly the pairs a brute-force search finds", "[
             double dx = (s.grain(j).sx - s.grain(i).sx) * Lx, dy = (s.grain(j).sy - s.grain(i).sy) * Ly;
             dx -= Lx * std::nearbyint(dx / Lx);
             dy -= Ly * std::nearbyint(dy / Ly);
-            const double cut = s.grain(i).a + s.grain(j).a + s.p.skin;
+            const double cut = s.grain(i).a + s.grain(j).a + s.params().skin;
             if (dx * dx + dy * dy < cut * cut) brute.insert(std::minmax(s.ids()[i], s.ids()[j]));
         }
     CHECK(found.size() == s.pair_i().size()); // no pair listed twice
@@ -105,10 +109,14 @@ TEST_CASE("without friction and damping the total energy is conserved, with a dr
 {
     for (Integrator integ : {Integrator::verlet, Integrator::gear}) {
         System s;
-        s.p.zeta = 0;
-        s.p.mu = 0;
-        s.p.integrator = integ;
-        s.p.dt = 0.02 * std::sqrt(M_PI * 0.25 / 1000);
+        {
+            auto pq = s.params();
+            pq.zeta = 0;
+            pq.mu = 0;
+            pq.integrator = integ;
+            pq.dt = 0.02 * std::sqrt(M_PI * 0.25 / 1000);
+            s.set_params(pq);
+        }
         s.load(moving_gas(400, 3, 0.6, 0.5));
         const double e0 = total_energy(s);
         double worst = 0;
@@ -116,7 +124,7 @@ TEST_CASE("without friction and damping the total energy is conserved, with a dr
         for (int k = 0; k < 20000; ++k) {
             s.advance();
             worst = std::max(worst, std::abs(total_energy(s) / e0 - 1));
-            contacts += s.obs.contacts;
+            contacts += s.observables().contacts;
         }
         INFO(integrator_name(integ) << ": worst relative energy error " << worst);
         CHECK(contacts > 20000); // collisions did happen
@@ -158,10 +166,14 @@ TEST_CASE("Gear and Verlet converge to each other as the time step shrinks", "[d
         c.vy = {0.05, 0, -0.2};
         c.omega = {0, 0.1, 0};
         System s;
-        s.p.mu = 0.4;
-        s.p.zeta = 0.3;
-        s.p.integrator = integ;
-        s.p.dt = dt;
+        {
+            auto pq = s.params();
+            pq.mu = 0.4;
+            pq.zeta = 0.3;
+            pq.integrator = integ;
+            pq.dt = dt;
+            s.set_params(pq);
+        }
         s.load(c);
         const int steps = static_cast<int>(std::lround(3.0 / dt));
         for (int k = 0; k < steps; ++k) s.advance();
@@ -197,7 +209,7 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
         omp_set_num_threads(saved);
         INFO(integrator_name(integ));
         CHECK(a.rebuilds() > 2); // the run exercised rebuilds, sorting and history transfer
-        CHECK(a.obs.contacts > 100);
+        CHECK(a.observables().contacts > 100);
         CHECK(same_state(a, b));
         CHECK(same_state(b, c));
         CHECK(same_state(a, d));
@@ -346,17 +358,17 @@ TEST_CASE("--damping-mode rate takes by default the mean per-pair damping rate o
     ph.damping = Damping::rate;
     BiaxialRun run;
     run.start(c, ph);
-    CHECK(run.sys.p.damping == Damping::rate);
+    CHECK(run.sys.params().damping == Damping::rate);
     // the same sum in another order: rounding only
-    CHECK(run.sys.p.gamma_n == Approx(sum / contacts).epsilon(1e-12));
+    CHECK(run.sys.params().gamma_n == Approx(sum / contacts).epsilon(1e-12));
     // an explicit rate is taken as given; per-pair mode (the default) keeps gamma_n = 0
     ph.gamma_n = 17.25;
     run.start(c, ph);
-    CHECK(run.sys.p.gamma_n == 17.25);
+    CHECK(run.sys.params().gamma_n == 17.25);
     BiaxialRun per_pair;
     per_pair.start(c, BiaxialPhysics{});
-    CHECK(per_pair.sys.p.damping == Damping::per_pair);
-    CHECK(per_pair.sys.p.gamma_n == 0);
+    CHECK(per_pair.sys.params().damping == Damping::per_pair);
+    CHECK(per_pair.sys.params().gamma_n == 0);
     // and rejects a rate without the mode, or a negative one
     BiaxialPhysics bad;
     bad.gamma_n = 3;
@@ -369,8 +381,12 @@ TEST_CASE("--damping-mode rate takes by default the mean per-pair damping rate o
 TEST_CASE("a rate-damped run differs from the per-pair one and resumes from a checkpoint bit-identically", "[dem][checkpoint][damping]")
 {
     auto rate = [](System s) {
-        s.p.damping = Damping::rate;
-        s.p.gamma_n = 15;
+        {
+            auto pq = s.params();
+            pq.damping = Damping::rate;
+            pq.gamma_n = 15;
+            s.set_params(pq);
+        }
         s.initial_forces();
         return s;
     };
@@ -386,8 +402,8 @@ TEST_CASE("a rate-damped run differs from the per-pair one and resumes from a ch
         for (int k = 0; k < 170; ++k) half.advance();
         System resumed;
         decode_checkpoint(encode_checkpoint(half, st), "mem", resumed, st);
-        CHECK(resumed.p.damping == Damping::rate);
-        CHECK(resumed.p.gamma_n == 15);
+        CHECK(resumed.params().damping == Damping::rate);
+        CHECK(resumed.params().gamma_n == 15);
         for (int k = 170; k < 400; ++k) resumed.advance();
         INFO(integrator_name(integ));
         CHECK(same_state(full, resumed));
@@ -401,12 +417,24 @@ TEST_CASE("the checkpoint writer and reader refuse an unknown damping mode or a 
     BiaxialState st;
     st.inertial = 1e-3; st.sigma3 = 1; st.strain_rate = 1e-5;
     System bad = s;
-    bad.p.gamma_n = -1;
+    {
+        auto pq = bad.params();
+        pq.gamma_n = -1;
+        bad.set_params(pq);
+    }
     CHECK_THROWS_WITH(encode_checkpoint(bad, st), Catch::Contains("checkpoint field 'gamma_n' must be non-negative"));
-    bad.p.gamma_n = std::nan("");
+    {
+        auto pq = bad.params();
+        pq.gamma_n = std::nan("");
+        bad.set_params(pq);
+    }
     CHECK_THROWS_WITH(encode_checkpoint(bad, st), Catch::Contains("checkpoint field 'gamma_n'"));
-    bad.p.gamma_n = 1;
-    bad.p.damping = static_cast<Damping>(7);
+    {
+        auto pq = bad.params();
+        pq.gamma_n = 1;
+        pq.damping = static_cast<Damping>(7);
+        bad.set_params(pq);
+    }
     CHECK_THROWS_WITH(encode_checkpoint(bad, st), Catch::Contains("checkpoint field 'damping' is not a known damping mode"));
     // the version is 2; 1 is still read (per-pair), 3 is not
     std::string bytes = encode_checkpoint(s, st);

@@ -143,9 +143,13 @@ TEST_CASE("FIRE relaxes a perturbed hexagonal crystal to the analytic lattice sp
             c.y[k] = (jy + 0.5) * l0 * std::sqrt(3.0) / 2 + rng.uniform(-0.004, 0.004);
         }
     System s;
-    s.p.k_n = k_n;
-    s.p.mu = 0;
-    s.p.zeta = 0;
+    {
+        auto pq = s.params();
+        pq.k_n = k_n;
+        pq.mu = 0;
+        pq.zeta = 0;
+        s.set_params(pq);
+    }
     s.load(c);
     FireGoal goal;
     goal.sigma3 = sigma3;
@@ -154,12 +158,12 @@ TEST_CASE("FIRE relaxes a perturbed hexagonal crystal to the analytic lattice sp
     FireStatus st = fire_minimise(s, FireParams{}, goal);
     const double l = 2 * a / (1 + sigma3 / (std::sqrt(3.0) * k_n));
     INFO("iterations " << st.iterations);
-    CHECK(s.obs.contacts == 3 * nx * ny);
+    CHECK(s.observables().contacts == 3 * nx * ny);
     // Stress within 1e-9 of sigma3 fixes the spacing to about 1e-9 * (2a - l) / l, far below 1e-8.
     CHECK(s.cx.L / nx == Approx(l).epsilon(1e-8));
     CHECK(s.cy.L / (ny * std::sqrt(3.0) / 2) == Approx(l).epsilon(1e-8));
-    CHECK(s.obs.sxx == Approx(sigma3).epsilon(1e-8));
-    CHECK(std::abs(s.obs.sxy) < 1e-8);
+    CHECK(s.observables().sxx == Approx(sigma3).epsilon(1e-8));
+    CHECK(std::abs(s.observables().sxy) < 1e-8);
 }
 
 TEST_CASE("FIRE iterations are bit-identical for any number of threads", "[dem][prepare][fire][determinism]")
@@ -175,8 +179,12 @@ TEST_CASE("FIRE iterations are bit-identical for any number of threads", "[dem][
     auto run = [&](int threads) {
         omp_set_num_threads(threads);
         System s;
-        s.p.mu = 0;
-        s.p.zeta = 0;
+        {
+            auto pq = s.params();
+            pq.mu = 0;
+            pq.zeta = 0;
+            s.set_params(pq);
+        }
         s.load(gas);
         CHECK_THROWS_AS(fire_minimise(s, p, FireGoal{}), Failure);
         return s;
@@ -184,7 +192,7 @@ TEST_CASE("FIRE iterations are bit-identical for any number of threads", "[dem][
     System a = run(1), b = run(2);
     omp_set_num_threads(saved);
     CHECK(a.rebuilds() > 5);
-    CHECK(a.obs.contacts > 2000);
+    CHECK(a.observables().contacts > 2000);
     const SystemArrays u = a.save_arrays(), v = b.save_arrays();
     CHECK(u.id == v.id);
     CHECK(u.sx == v.sx);
@@ -193,8 +201,8 @@ TEST_CASE("FIRE iterations are bit-identical for any number of threads", "[dem][
     CHECK(u.vy == v.vy);
     CHECK(a.cx.L == b.cx.L);
     CHECK(a.cy.L == b.cy.L);
-    CHECK(a.obs.sxx == b.obs.sxx);
-    CHECK(a.obs.sum_unbalanced == b.obs.sum_unbalanced);
+    CHECK(a.observables().sxx == b.observables().sxx);
+    CHECK(a.observables().sum_unbalanced == b.observables().sum_unbalanced);
 }
 
 TEST_CASE("FIRE fails cleanly when the iteration budget is too small, and stops on a signal", "[dem][prepare][fire]")
