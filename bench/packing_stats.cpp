@@ -30,9 +30,9 @@ void rattlers(const gran::dem::System& s, int min_contacts, double& fraction, do
     const auto& flag = s.pair_flag();
     for (std::size_t k = 0; k < flag.size(); ++k)
         if (flag[k]) {
-            contacts.emplace_back(s.pi[k], s.pj[k]);
-            ++z[s.pi[k]];
-            ++z[s.pj[k]];
+            contacts.emplace_back(s.pair_i()[k], s.pair_j()[k]);
+            ++z[s.pair_i()[k]];
+            ++z[s.pair_j()[k]];
         }
     std::vector<char> gone(n, 0);
     for (bool changed = true; changed;) {
@@ -79,23 +79,27 @@ int main(int argc, char** argv)
             gran::io::Configuration c = gran::io::read_configuration(argv[a]);
             c.has_velocities = false;
             gran::dem::System s;
-            s.p.k_n = k_n;
-            s.p.mu = 0;
-            s.p.zeta = 0;
+            {
+                auto pq = s.params();
+                pq.k_n = k_n;
+                pq.mu = 0;
+                pq.zeta = 0;
+                s.set_params(pq);
+            }
             s.load(c);
             const std::size_t n = s.size();
             double area = 0, fmax = 0;
             for (std::size_t i = 0; i < n; ++i) {
-                area += M_PI * s.a[i] * s.a[i];
+                area += M_PI * s.grain(i).a * s.grain(i).a;
                 fmax = std::max(fmax, std::hypot(s.force_x()[i], s.force_y()[i]));
             }
             double r2, z2, r3, z3;
             rattlers(s, 2, r2, z2);
             rattlers(s, 3, r3, z3);
-            const double mean_fn = s.obs.sum_fn / static_cast<double>(s.obs.contacts);
+            const double mean_fn = s.observables().sum_fn / static_cast<double>(s.observables().contacts);
             std::printf("%s %zu %.6f %.5f %.5f %.5f %.5f %.6f %.6f %.4g %.4g\n", argv[a], n,
-                        area / (s.cx.L * s.cy.L), 2.0 * static_cast<double>(s.obs.contacts) / static_cast<double>(n),
-                        z2, r2, r3, s.obs.sxx_c, s.obs.syy_c, fmax, fmax / mean_fn);
+                        area / (s.cx.L * s.cy.L), 2.0 * static_cast<double>(s.observables().contacts) / static_cast<double>(n),
+                        z2, r2, r3, s.observables().sxx_c, s.observables().syy_c, fmax, fmax / mean_fn);
         }
         return 0;
     } catch (const gran::InputError& e) {
