@@ -128,7 +128,7 @@ meta: tools
 # Other programs reading what the tools write (ASE; the test packages of scripts/deps.sh).
 interop: tools
 	@bash scripts/deps.sh --test
-	bash tests/interop_ase.sh $(BIN)
+	for t in tests/interop_*.sh; do bash "$$t" $(BIN); done
 # Regenerate the expected outputs of every golden case, then show what changed.
 golden-update: tools
 	bash tests/run_cases.sh --update $(BIN) tests/golden

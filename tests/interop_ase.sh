@@ -17,8 +17,9 @@ if ! "$py" -c 'import ase.io' 2>/dev/null; then
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# A dump from a binary with velocities (a DEM snapshot) and one from a hand-made dump
-# with a non-zero box origin and image counters.
+# A dump from a binary with velocities (a DEM snapshot mid-run: it opens with ITEM: TIME
+# and ends with ITEM: REFERENCE BOX, which ASE must pass over) and one from a hand-made
+# dump with a non-zero box origin and image counters.
 "$bin/gran-convert" "$repo/data_samples/strain/biax_a.gran" -o "$tmp/biax.dump"
 "$bin/gran-convert" "$repo/data_samples/strain/a.dump" -o "$tmp/a.dump"
 "$py" - "$tmp/biax.dump" "$tmp/a.dump" <<'EOF'
@@ -28,11 +29,15 @@ import ase.io
 def columns(path):
     """N, the box bounds and the rows by id, parsed from the dump's own text."""
     lines = open(path).read().split("\n")
-    n = int(lines[3])
-    bounds = [tuple(float(v) for v in lines[5 + k].split()) for k in range(2)]
-    names = lines[8].split()[2:]
+    at = {line: k for k, line in reversed(list(enumerate(lines))) if line.startswith("ITEM:")}
+    item = lambda name: next(k for line, k in at.items() if line.startswith(name))
+    n = int(lines[item("ITEM: NUMBER OF ATOMS") + 1])
+    b = item("ITEM: BOX BOUNDS")
+    bounds = [tuple(float(v) for v in lines[b + 1 + k].split()) for k in range(2)]
+    a = item("ITEM: ATOMS")
+    names = lines[a].split()[2:]
     rows = {}
-    for line in lines[9:9 + n]:
+    for line in lines[a + 1:a + 1 + n]:
         w = dict(zip(names, line.split()))
         rows[int(w["id"])] = w
     return n, bounds, rows

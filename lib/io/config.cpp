@@ -33,12 +33,32 @@ void Configuration::resize(std::size_t n)
     }
 }
 
+namespace {
+bool ends_with(const std::string& path, std::string_view e)
+{
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+}
+} // namespace
+
 ConfigFormat format_from_extension(const std::string& path)
 {
-    auto ends = [&](std::string_view e) {
-        return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-    };
-    return ends(".gran") ? ConfigFormat::binary : ConfigFormat::text;
+    return ends_with(path, ".gran") ? ConfigFormat::binary : ConfigFormat::text;
+}
+
+std::optional<ConfigFormat> output_format_of(const std::string& path)
+{
+    if (ends_with(path, ".gran")) return ConfigFormat::binary;
+    if (ends_with(path, ".dump") || ends_with(path, ".lammpstrj")) return ConfigFormat::text;
+    if (ends_with(path, ".data")) return ConfigFormat::lammps_data;
+    return std::nullopt;
+}
+
+std::optional<ConfigFormat> format_named(std::string_view name)
+{
+    if (name == "binary" || name == "gran") return ConfigFormat::binary;
+    if (name == "text" || name == "dump" || name == "lammps-dump") return ConfigFormat::text;
+    if (name == "lammps-data" || name == "data") return ConfigFormat::lammps_data;
+    return std::nullopt;
 }
 
 namespace {
@@ -148,6 +168,10 @@ void words_of(std::string_view line, std::vector<std::string_view>& w)
 }
 
 bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
+
+/// The item after a frame's rows that carries the reference box (two lines: xlo xhi, ylo yhi).
+/// Its name contains neither "BOX BOUNDS" nor "ATOMS", which ASE matches anywhere in a line.
+constexpr std::string_view reference_item = "ITEM: REFERENCE BOX";
 
 } // namespace
 
@@ -287,21 +311,47 @@ Configuration parse_text_dump(std::string_view text, const std::string& source)
             c.omega[j] = v[c_om];
         }
     }
-    // Only the first frame is read; anything after it must be another frame.
+    // Only the first frame is read; after its rows may come its reference box (written by
+    // write_text_dump after the rows, where LAMMPS's read_dump, ASE and OVITO look no
+    // further), then only another frame.
+    bool reference_seen = false;
     while (in.next(line)) {
         if (line.find_first_not_of(" \t") == std::string_view::npos) continue;
+        if (!reference_seen && starts_with(line, reference_item)) {
+            words_of(line.substr(reference_item.size()), w);
+            if (!w.empty()) in.fail("expected '" + std::string(reference_item) + "' alone on its line");
+            double rb[2][2];
+            for (int d = 0; d < 2; ++d) {
+                words_of(in.expect("reference box bounds"), w);
+                if (w.size() != 2 || !parse_double(w[0], rb[d][0]) || !parse_double(w[1], rb[d][1]))
+                    in.fail("reference box bounds must be two finite numbers");
+            }
+            c.reference = {rb[0][0], rb[0][1], rb[1][0], rb[1][1]};
+            if (auto why = box_problem(c.reference); !why.empty()) in.fail("reference " + why);
+            c.has_reference = true;
+            reference_seen = true;
+            continue;
+        }
         if (!starts_with(line, "ITEM: TIMESTEP") && !starts_with(line, "ITEM: TIME") && !starts_with(line, "ITEM: UNITS"))
-            in.fail("more atom rows than NUMBER OF ATOMS (" + std::to_string(n) + ")");
+            in.fail(reference_seen ? "unexpected line after the reference box"
+                                   : "more atom rows than NUMBER OF ATOMS (" + std::to_string(n) + ")");
         break;
     }
-    c.reference = c.box;
+    if (!c.has_reference) c.reference = c.box;
     return c;
 }
 
 void write_text_dump(std::ostream& out, const Configuration& c)
 {
     std::string s;
-    s.reserve(64 + c.size() * 96);
+    s.reserve(128 + c.size() * 96);
+    // LAMMPS's own item for the time (dump_modify time yes): read_dump skips it, OVITO
+    // shows it, ASE ignores it. Absent means 0, so a zero time writes nothing.
+    if (c.time != 0 || std::signbit(c.time)) {
+        s += "ITEM: TIME\n";
+        append_number(s, c.time);
+        s += '\n';
+    }
     s += "ITEM: TIMESTEP\n";
     append_number(s, c.timestep);
     s += "\nITEM: NUMBER OF ATOMS\n";
@@ -310,7 +360,10 @@ void write_text_dump(std::ostream& out, const Configuration& c)
     append_number(s, c.box.xlo); s += ' '; append_number(s, c.box.xhi); s += '\n';
     append_number(s, c.box.ylo); s += ' '; append_number(s, c.box.yhi); s += '\n';
     // z (always 0) as LAMMPS writes it in 2D: readers such as ASE's need all three coordinates.
-    s += "-0.5 0.5\nITEM: ATOMS id type x y z radius ix iy";
+    s += "-0.5 0.5\nITEM: ATOMS id type x y z radius";
+    // Image counters only when the configuration has them: zeros written for a file that
+    // had none would later be trusted to unwrap a grain that crossed the boundary.
+    if (c.has_images) s += " ix iy";
     if (c.has_velocities) s += " vx vy omegaz";
     s += '\n';
     for (std::size_t i = 0; i < c.size(); ++i) {
@@ -318,9 +371,11 @@ void write_text_dump(std::ostream& out, const Configuration& c)
         append_number(s, static_cast<std::int64_t>(c.type[i])); s += ' ';
         append_number(s, c.x[i]); s += ' ';
         append_number(s, c.y[i]); s += " 0 ";
-        append_number(s, c.radius[i]); s += ' ';
-        append_number(s, static_cast<std::int64_t>(c.ix[i])); s += ' ';
-        append_number(s, static_cast<std::int64_t>(c.iy[i]));
+        append_number(s, c.radius[i]);
+        if (c.has_images) {
+            s += ' '; append_number(s, static_cast<std::int64_t>(c.ix[i]));
+            s += ' '; append_number(s, static_cast<std::int64_t>(c.iy[i]));
+        }
         if (c.has_velocities) {
             s += ' '; append_number(s, c.vx[i]);
             s += ' '; append_number(s, c.vy[i]);
@@ -328,6 +383,64 @@ void write_text_dump(std::ostream& out, const Configuration& c)
         }
         s += '\n';
         if (s.size() > (1u << 20)) { out << s; s.clear(); }
+    }
+    // The box at zero strain, after the rows: readers of one frame stop before it.
+    if (c.has_reference) {
+        s += reference_item;
+        s += '\n';
+        append_number(s, c.reference.xlo); s += ' '; append_number(s, c.reference.xhi); s += '\n';
+        append_number(s, c.reference.ylo); s += ' '; append_number(s, c.reference.yhi); s += '\n';
+    }
+    out << s;
+}
+
+void write_lammps_data(std::ostream& out, const Configuration& c)
+{
+    std::int32_t types = 1;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        if (c.id[i] <= 0) throw Failure("grain id " + std::to_string(c.id[i]) + ": LAMMPS needs positive atom ids");
+        if (c.type[i] <= 0)
+            throw Failure("grain " + std::to_string(c.id[i]) + ": LAMMPS needs positive atom types, found " +
+                          std::to_string(c.type[i]));
+        types = std::max(types, c.type[i]);
+    }
+    std::string s;
+    s.reserve(256 + c.size() * (c.has_velocities ? 160 : 100));
+    // The first line is a title LAMMPS ignores; the density column is the mass per area
+    // (DESIGN: rho = 1), which LAMMPS's read_data takes as a mass per volume.
+    s += "LAMMPS data file from gran-convert: 2D disks, atom_style sphere, timestep ";
+    append_number(s, c.timestep);
+    s += "; after read_data: set group all density/disc 1.0\n\n";
+    append_number(s, static_cast<std::int64_t>(c.size()));
+    s += " atoms\n";
+    append_number(s, static_cast<std::int64_t>(types));
+    s += " atom types\n\n";
+    append_number(s, c.box.xlo); s += ' '; append_number(s, c.box.xhi); s += " xlo xhi\n";
+    append_number(s, c.box.ylo); s += ' '; append_number(s, c.box.yhi); s += " ylo yhi\n";
+    s += "-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        append_number(s, c.id[i]); s += ' ';
+        append_number(s, static_cast<std::int64_t>(c.type[i])); s += ' ';
+        append_number(s, 2 * c.radius[i]); s += " 1 "; // diameter (2r is exact), density
+        append_number(s, c.x[i]); s += ' ';
+        append_number(s, c.y[i]); s += " 0";
+        if (c.has_images) {
+            s += ' '; append_number(s, static_cast<std::int64_t>(c.ix[i]));
+            s += ' '; append_number(s, static_cast<std::int64_t>(c.iy[i]));
+            s += " 0";
+        }
+        s += '\n';
+        if (s.size() > (1u << 20)) { out << s; s.clear(); }
+    }
+    if (c.has_velocities) {
+        s += "\nVelocities\n\n";
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            append_number(s, c.id[i]); s += ' ';
+            append_number(s, c.vx[i]); s += ' ';
+            append_number(s, c.vy[i]); s += " 0 0 0 ";
+            append_number(s, c.omega[i]); s += '\n';
+            if (s.size() > (1u << 20)) { out << s; s.clear(); }
+        }
     }
     out << s;
 }
@@ -474,8 +587,11 @@ Configuration read_configuration(const std::string& path)
 
 void write_configuration(std::ostream& out, const Configuration& c, ConfigFormat format)
 {
-    if (format == ConfigFormat::binary) write_binary(out, c);
-    else write_text_dump(out, c);
+    switch (format) {
+    case ConfigFormat::binary: write_binary(out, c); break;
+    case ConfigFormat::text: write_text_dump(out, c); break;
+    case ConfigFormat::lammps_data: write_lammps_data(out, c); break;
+    }
 }
 
 void write_configuration(const std::string& path, const Configuration& c, ConfigFormat format)
