@@ -4,6 +4,7 @@
 #include "io/config.hpp"
 #include "io/output.hpp"
 #include "strain/displacement.hpp"
+#include "strain/precision.hpp"
 
 int main(int argc, char** argv)
 {
@@ -26,7 +27,11 @@ int main(int argc, char** argv)
         "A's box; u v: the displacement of that copy (an image at (x, y) + h1*n moves by\n"
         "(u, v) + (h2 - h1)*n, h the diagonal cell matrix); r: the radius. Metadata:\n"
         "'# cell Lx Ly' and '# origin xlo ylo' (A's box), '# cell2' and '# origin2' (B's box).\n"
-        "--threads 0 (the default): one per core, for formatting the table.");
+        "--threads 0 (the default): one per core, for formatting the table.\n"
+        "Precision: when the coordinates carry fewer than 15 significant digits (a LAMMPS dump at\n"
+        "its default %g has 6), their rounding is set against the non-affine displacements and a\n"
+        "warning on standard error gives the ratio when it exceeds 1 % (unless -q); write dumps\n"
+        "with 'dump_modify ID format float %.17g'.");
     tool.example("gran-diff snap_0.gran snap_1.gran | gran-grad | gran-cg");
     tool.example("gran-diff a.dump b.dump -o displacements.txt");
     return tool.run(argc, argv, [&] {
@@ -36,6 +41,9 @@ int main(int argc, char** argv)
         auto ca = gran::io::read_configuration(a);
         auto cb = gran::io::read_configuration(b);
         auto d = gran::strain::displacements(ca, cb, a, b);
+        const auto warning = gran::strain::precision_warning(gran::strain::estimate_precision(
+            d, gran::strain::coordinate_rounding(ca.x, ca.y), gran::strain::coordinate_rounding(cb.x, cb.y)));
+        if (!warning.empty()) tool.message(warning);
         gran::io::Output out(output);
         gran::strain::write_displacements(out.stream(), d, threads);
         out.commit();

@@ -6,6 +6,7 @@
 #include "io/output.hpp"
 #include "strain/displacement.hpp"
 #include "strain/gradient.hpp"
+#include "strain/precision.hpp"
 #include "strain/rattlers.hpp"
 
 int main(int argc, char** argv)
@@ -45,7 +46,12 @@ int main(int argc, char** argv)
         "with overlap r_i + r_j - |r_ij| > 0 (periodic); grains with fewer than K contacts are\n"
         "removed repeatedly until none is left below K. Metadata: # rattlers FRACTION COUNT N,\n"
         "# rattler_choice, # rattler_min_contacts; a one-line note on standard error unless -q.\n"
-        "keep (the default) looks for no rattler and writes exactly the full table.");
+        "keep (the default) looks for no rattler and writes exactly the full table.\n"
+        "Precision: when the positions carry fewer than 15 significant digits (a LAMMPS dump at\n"
+        "its default %g has 6), the noise their rounding adds to each triangle's gradient is\n"
+        "estimated (var du/dx = sigma^2 sum (dphi/dx)^2) and a warning on standard error gives the\n"
+        "bias it implies on the RMS shear and div when over 1 % (unless -q); write dumps with\n"
+        "'dump_modify ID format float %.17g'.");
     tool.example("gran-diff a.gran b.gran | gran-grad | gran-cg");
     tool.example("gran-grad a.dump b.dump -o triangles.txt");
     tool.example("gran-grad --rattlers drop-triangles a.gran b.gran | gran-cg");
@@ -54,18 +60,32 @@ int main(int argc, char** argv)
         const auto choice = gran::strain::parse_rattler_choice(rattlers);
         if (min_contacts < 1) throw gran::UsageError("--rattler-min-contacts must be at least 1");
         gran::strain::DisplacementField d;
+        gran::strain::Rounding round_a, round_b;
         if (second.empty()) {
             d = gran::strain::read_displacements(input, threads);
+            round_a = round_b = gran::strain::coordinate_rounding(d.x, d.y); // t2 taken as rounded alike
         } else {
             if (input == "-" && second == "-") throw gran::UsageError("A and B cannot both be standard input");
             auto a = gran::io::read_configuration(input);
             auto b = gran::io::read_configuration(second);
             d = gran::strain::displacements(a, b, input, second);
+            round_a = gran::strain::coordinate_rounding(a.x, a.y);
+            round_b = gran::strain::coordinate_rounding(b.x, b.y);
         }
+        auto precision = gran::strain::estimate_precision(d, round_a, round_b);
+        const bool check = precision.sigma_u > 0; // the bias needs the vertices; written only if asked
         if (choice != gran::strain::RattlerChoice::keep && !d.has_radius)
             throw gran::InputError(input, 0, "no column r: the rattlers' contacts need the grain radii");
         gran::strain::RattlerReport rep;
-        auto field = gran::strain::triangulate_gradients(d, choice, min_contacts, vertices, &rep);
+        auto field = gran::strain::triangulate_gradients(d, choice, min_contacts, vertices || check, &rep);
+        if (check) {
+            gran::strain::estimate_gradient_bias(precision, field);
+            if (const auto warning = gran::strain::precision_warning(precision); !warning.empty()) tool.message(warning);
+            if (!vertices) {
+                field.has_vertices = false;
+                field.vertices.clear();
+            }
+        }
         if (choice != gran::strain::RattlerChoice::keep) tool.message(gran::strain::describe(rep, choice, min_contacts));
         gran::io::Output out(output);
         gran::strain::write_triangles(out.stream(), field, threads);
