@@ -22,12 +22,13 @@ missing() {
 }
 # Test-only packages (`make test` runs --test): interop checks that skip, with a note,
 # where these are missing and cannot be installed.
-TEST_PACKAGES=(python3-ase)
+TEST_PACKAGES=(python3-ase python3-vtk9)
 test_missing() {
     local m=()
     local py=python3
     [ -x /usr/bin/python3 ] && py=/usr/bin/python3   # Debian's interpreter, which sees python3-ase
     "$py" -c 'import ase.io' 2>/dev/null || m+=(python3-ase)   # tests/interop_ase.sh
+    "$py" -c 'import vtkmodules.vtkIOXML' 2>/dev/null || m+=(python3-vtk9)   # tests/interop_vtk.sh
     echo "${m[@]:-}"
 }
 mode=${1:---check-or-install}
