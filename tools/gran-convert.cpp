@@ -19,7 +19,7 @@ int main(int argc, char** argv)
         "time and the reference box. With --info, print a summary instead.");
     std::string input = "-", output, to;
     bool info = false;
-    tool.output_option(output);
+    tool.output_option(output, false);
     tool.option("to", to, "FORMAT",
                 "binary, text (alias lammps-dump) or lammps-data (default: from -o's extension;\n"
                 "text on standard output)");

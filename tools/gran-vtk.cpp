@@ -23,7 +23,7 @@ int main(int argc, char** argv)
     std::string input = "-", second, output, series;
     std::vector<std::string> more;
     bool binary = false;
-    tool.output_option(output);
+    tool.output_option(output, false);
     tool.output_file_option("series", series, "FILE.pvd", "write a .vtu per window and the collection FILE.pvd");
     tool.flag("binary", binary, "raw appended binary data instead of ASCII (smaller, faster)");
     tool.positional("triangles", input);

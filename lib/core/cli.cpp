@@ -32,6 +32,13 @@ std::string format_number(double v)
 }
 
 namespace {
+TableFormat g_table_format = TableFormat::text;
+} // namespace
+
+TableFormat table_format() { return g_table_format; }
+void set_table_format(TableFormat f) { g_table_format = f; }
+
+namespace {
 
 template <class T> T parse_value(const std::string& option, const std::string& text)
 {
@@ -96,6 +103,7 @@ struct Tool::Impl {
     std::vector<std::string> examples;
     std::string epilog;
     std::vector<std::pair<std::string, std::string*>> outputs; ///< long option name, target
+    std::string table_format = "text";                         ///< --format, when declared
 };
 
 Tool::Tool(std::string name, std::string args, std::string description)
@@ -175,9 +183,13 @@ void Tool::output_file_option(const std::string& names, std::string& target, con
     m_impl->outputs.emplace_back(long_name(names), &target);
 }
 
-void Tool::output_option(std::string& target)
+void Tool::output_option(std::string& target, bool table)
 {
     output_file_option("output,o", target, "FILE", "write to FILE atomically (default: standard output)");
+    if (table)
+        option("format", m_impl->table_format, "FORMAT",
+               "tables as text (metadata lines, '# col ...' header) or csv (one header row,\n"
+               "comma-separated, no comment lines)");
 }
 
 void Tool::seed_option(std::uint64_t& target)
@@ -338,6 +350,9 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body)
         if (reads_stdin && isatty(STDIN_FILENO))
             throw UsageError("no input file given and standard input is a terminal");
         check_outputs(m_impl->outputs);
+        if (m_impl->table_format == "csv") set_table_format(TableFormat::csv);
+        else if (m_impl->table_format == "text") set_table_format(TableFormat::text);
+        else throw UsageError("--format must be 'text' or 'csv', not '" + m_impl->table_format + "'");
 
         body();
         progress_done();

@@ -14,6 +14,13 @@ namespace gran::cli {
 /// Shortest round-trip text of a double, for help texts and messages.
 std::string format_number(double v);
 
+/// How tables are written: text (metadata lines, a '# col ...' header, space-separated
+/// rows) or csv (one header row, comma-separated, no comment lines). Set once by the
+/// tool's --format before its body runs; read by io::TableWriter.
+enum class TableFormat { text, csv };
+TableFormat table_format();
+void set_table_format(TableFormat f);
+
 class Tool {
 public:
     /// name: the program name; args: the part of the usage line after the name;
@@ -52,7 +59,9 @@ public:
                             const std::string& help);
 
     /// Shared spellings, declared once here so every tool agrees.
-    void output_option(std::string& target);   // -o, --output FILE
+    /// -o, --output FILE; for a tool whose output is a table (table = true) also
+    /// --format text|csv, which sets table_format() for every table the tool writes.
+    void output_option(std::string& target, bool table = true);
     void seed_option(std::uint64_t& target);   // --seed S
     void threads_option(int& target);          // --threads T
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/cli.hpp"
 #include "core/error.hpp"
 #include "io/input.hpp"
 #include "io/numbers.hpp"
@@ -163,9 +164,83 @@ Table parse_table(std::string_view text, const std::string& source)
 
 Table read_table(const std::string& path) { return parse_table(read_all(path), path); }
 
+void CsvBuffer::put(std::string_view s) { m_out.append(s); }
+
+void CsvBuffer::line(std::string_view l)
+{
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    const std::size_t b = l.find_first_not_of(" \t");
+    if (b == std::string_view::npos) return;
+    l.remove_prefix(b);
+    if (l[0] == '#') {
+        if (!m_rows) m_header = std::string(l.substr(1)); // the last comment line before the rows
+        return;                                           // metadata, or a repeated header
+    }
+    if (!m_header_done) finish();
+    m_rows = true;
+    std::string row(l);
+    for (char& c : row)
+        if (c == ' ' || c == '\t') c = ',';
+    put(row);
+    put("\n");
+}
+
+void CsvBuffer::finish()
+{
+    if (m_header_done) return;
+    m_header_done = true;
+    std::vector<std::string_view> words;
+    split_words(m_header, words);
+    for (std::size_t k = 0; k < words.size(); ++k) {
+        if (k) put(",");
+        put(words[k]);
+    }
+    put("\n");
+    sync();
+}
+
+int CsvBuffer::overflow(int c)
+{
+    if (c == traits_type::eof()) return 0;
+    const char ch = static_cast<char>(c);
+    return xsputn(&ch, 1) == 1 ? c : traits_type::eof();
+}
+
+std::streamsize CsvBuffer::xsputn(const char* s, std::streamsize n)
+{
+    std::string_view in(s, static_cast<std::size_t>(n));
+    while (!in.empty()) {
+        const std::size_t nl = in.find('\n');
+        if (nl == std::string_view::npos) {
+            m_line.append(in);
+            break;
+        }
+        m_line.append(in.substr(0, nl));
+        line(m_line);
+        m_line.clear();
+        in.remove_prefix(nl + 1);
+    }
+    if (m_out.size() > (1u << 20)) sync();
+    return n;
+}
+
+int CsvBuffer::sync()
+{
+    if (!m_out.empty()) {
+        if (m_dest->sputn(m_out.data(), static_cast<std::streamsize>(m_out.size())) != static_cast<std::streamsize>(m_out.size()))
+            return -1;
+        m_out.clear();
+    }
+    return m_dest->pubsync();
+}
+
 TableWriter::TableWriter(std::ostream& out, std::vector<std::string> columns)
     : m_out(out), m_columns(std::move(columns))
 {
+    if (cli::table_format() == cli::TableFormat::csv) {
+        m_csv = std::make_unique<CsvBuffer>(out.rdbuf());
+        m_dest = out.rdbuf(m_csv.get());
+    }
 }
 
 TableWriter::~TableWriter()
@@ -175,7 +250,12 @@ TableWriter::~TableWriter()
     if (std::uncaught_exceptions() == 0) {
         header();
         m_out << m_buffer;
+        if (m_csv) {
+            m_csv->finish();
+            m_csv->pubsync();
+        }
     }
+    if (m_csv) m_out.rdbuf(m_dest);
 }
 
 void TableWriter::meta(const std::string& key, const std::vector<double>& values)

@@ -2,6 +2,8 @@
 // "# col1 col2 ..." header right above the data, columns looked up by name.
 #pragma once
 #include <cstddef>
+#include <memory>
+#include <streambuf>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -42,9 +44,33 @@ Table parse_table(std::string_view text, const std::string& source);
 /// Read and parse path ("-" = standard input).
 Table read_table(const std::string& path);
 
+/// A stream buffer that turns the text table written through it into CSV: metadata
+/// lines dropped, the header (the last '#' line before the first row, or at the end of
+/// a table without rows) written as one comma-separated row, spaces in rows turned into
+/// commas, repeated headers (after rows) dropped. finish() writes a pending header.
+class CsvBuffer : public std::streambuf {
+public:
+    explicit CsvBuffer(std::streambuf* dest) : m_dest(dest) {}
+    void finish();
+
+protected:
+    int overflow(int c) override;
+    std::streamsize xsputn(const char* s, std::streamsize n) override;
+    int sync() override;
+
+private:
+    void line(std::string_view l);
+    void put(std::string_view s);
+    std::streambuf* m_dest;
+    std::string m_line, m_header, m_out;
+    bool m_rows = false, m_header_done = false;
+};
+
 /// Streams a table: metadata first, then the header, then rows. Numbers are
 /// written as the shortest text that reads back exactly; a non-finite value
 /// throws Failure naming the row and column (nothing is printed as nan/inf).
+/// With cli::table_format() csv, everything written to out while the writer lives
+/// (rows from write_rows_parallel included) passes through a CsvBuffer.
 class TableWriter {
 public:
     TableWriter(std::ostream& out, std::vector<std::string> columns);
@@ -63,6 +89,8 @@ private:
     void header();
     void flush_if_large();
     std::ostream& m_out;
+    std::unique_ptr<CsvBuffer> m_csv;
+    std::streambuf* m_dest = nullptr;  ///< out's own buffer while m_csv is installed
     std::vector<std::string> m_columns;
     std::string m_buffer;
     bool m_header_done = false;
