@@ -30,6 +30,7 @@ zeta=0.7 kn=1000
 # disks of the mean mass (the cost does not depend on the value).
 gamma_n=$("$bin/gran-convert" "$sample" -o - --to text | awk -v z=$zeta -v k=$kn '
     /^ITEM: ATOMS/ { for (c = 3; c <= NF; ++c) if ($c == "radius") rc = c - 2; on = 1; next }
+    /^ITEM:/ { on = 0; next }
     on { m += 3.141592653589793 * $rc * $rc; ++cnt }
     END { mij = m / cnt / 2; printf "%.10g", 2 * z * sqrt(k / mij) }')
 # LAMMPS data file (atom_style sphere: id type diameter density x y z).
@@ -37,6 +38,7 @@ data="$work/lammps-$n.data"
 "$bin/gran-convert" "$sample" -o - --to text | awk '
     /^ITEM: BOX BOUNDS/ { getline bx; getline by; next }
     /^ITEM: ATOMS/ { for (c = 3; c <= NF; ++c) col[$c] = c - 2; on = 1; next }
+    /^ITEM:/ { on = 0; next }
     on { line[++k] = $col["id"] " 1 " 2 * $col["radius"] " 1 " $col["x"] " " $col["y"] " 0" }
     END {
         split(bx, x); split(by, y)
