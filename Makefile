@@ -129,7 +129,7 @@ meta: tools
 # Other programs reading what the tools write (ASE; the test packages of scripts/deps.sh).
 interop: tools
 	@bash scripts/deps.sh --test
-	bash tests/interop_ase.sh $(BIN)
+	for t in tests/interop_*.sh; do bash "$$t" $(BIN); done
 # docs/results.md and the README's generated blocks, made from the committed results;
 # docs-check tests the generator and fails when a committed document is stale.
 docs:

@@ -32,6 +32,13 @@ std::string format_number(double v)
 }
 
 namespace {
+TableFormat g_table_format = TableFormat::text;
+} // namespace
+
+TableFormat table_format() { return g_table_format; }
+void set_table_format(TableFormat f) { g_table_format = f; }
+
+namespace {
 
 template <class T> T parse_value(const std::string& option, const std::string& text)
 {
@@ -84,6 +91,7 @@ struct Tool::Impl {
         std::string* target;
     };
     std::vector<InputOption> inputs; ///< options naming an input file
+    std::string table_format = "text";                         ///< --format, when declared
 };
 
 Tool::Tool(std::string name, std::string args, std::string description)
@@ -170,9 +178,13 @@ void Tool::input_file_option(const std::string& names, std::string& target, cons
     m_impl->inputs.push_back({long_name(names), rewritable_by, &target});
 }
 
-void Tool::output_option(std::string& target)
+void Tool::output_option(std::string& target, bool table)
 {
     output_file_option("output,o", target, "FILE", "write to FILE atomically (default: standard output)");
+    if (table)
+        option("format", m_impl->table_format, "FORMAT",
+               "tables as text (metadata lines, '# col ...' header) or csv (one header row,\n"
+               "comma-separated, no comment lines)");
 }
 
 void Tool::seed_option(std::uint64_t& target)
@@ -352,6 +364,9 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body)
             inputs.push_back({"--" + in.name, *in.target, in.rewritable_by.empty() ? "" : "--" + in.rewritable_by});
         for (const auto& [name, path] : m_impl->outputs) outputs.push_back({"--" + name, *path});
         check_outputs(inputs, outputs);
+        if (m_impl->table_format == "csv") set_table_format(TableFormat::csv);
+        else if (m_impl->table_format == "text") set_table_format(TableFormat::text);
+        else throw UsageError("--format must be 'text' or 'csv', not '" + m_impl->table_format + "'");
 
         body();
         progress_done();

@@ -16,6 +16,12 @@ std::string format_number(double v);
 
 /// The most worker threads any tool accepts (--threads above it is a usage error).
 inline constexpr int max_threads = 1024;
+/// How tables are written: text (metadata lines, a '# col ...' header, space-separated
+/// rows) or csv (one header row, comma-separated, no comment lines). Set once by the
+/// tool's --format before its body runs; read by io::TableWriter.
+enum class TableFormat { text, csv };
+TableFormat table_format();
+void set_table_format(TableFormat f);
 
 class Tool {
 public:
@@ -61,7 +67,9 @@ public:
                            const std::string& help, const std::string& rewritable_by = "");
 
     /// Shared spellings, declared once here so every tool agrees.
-    void output_option(std::string& target);   // -o, --output FILE
+    /// -o, --output FILE; for a tool whose output is a table (table = true) also
+    /// --format text|csv, which sets table_format() for every table the tool writes.
+    void output_option(std::string& target, bool table = true);
     void seed_option(std::uint64_t& target);   // --seed S
     void threads_option(int& target);          // --threads T, 0 <= T <= max_threads
 

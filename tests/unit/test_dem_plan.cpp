@@ -66,7 +66,7 @@ TEST_CASE("plan: a configuration's plan has the time step and strain per step of
         dem::BiaxialRun run;
         run.start(four_disks(), ph);
         const auto p = dem::plan_biaxial(dem::grain_sizes(four_disks()), ph, 0.01);
-        REQUIRE(p.dt == run.sys.p.dt);
+        REQUIRE(p.dt == run.sys.params().dt);
         REQUIRE(p.strain_per_step == Approx(run.sys.cy.de).epsilon(1e-12));
     }
     REQUIRE_THROWS(dem::plan_biaxial(dem::grain_sizes_uniform(10, 1, 3), {}, 0.01, 0));
