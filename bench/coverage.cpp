@@ -3,8 +3,9 @@
 // with the matching error column, at several noise levels, with homoscedastic and
 // heteroscedastic errors, ec fixed and fitted; for each, the fraction of ensembles whose
 // true rho, nu, ec lie within 1 and 2 reported errors, and the mean pull
-// (estimate - truth) / error, which shows a bias.
-// Usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|quadratic|bayes]
+// (estimate - truth) / error, which shows a bias, and how many of these good collapses
+// the verdict rejected (judge_fit: the false-rejection rate).
+// Usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|line|bayes]
 //                 [--normalize none|mesh] [--quick] [--only fixed|fitted]
 //                 [--dump] [--intervals]
 // Table on standard output; --dump: every fit on standard error, with the profile's rise
@@ -38,7 +39,7 @@ struct Config {
 };
 
 struct Tally {
-    int n = 0, failed = 0, in1[3] = {}, in2[3] = {};
+    int n = 0, failed = 0, rejected = 0, in1[3] = {}, in2[3] = {};
     double pull[3] = {}, seconds = 0;
 };
 
@@ -65,7 +66,7 @@ SyntheticFamily family(const Config& c)
 int main(int argc, char** argv)
 {
     int seeds = 20, first_seed = 1;
-    std::string method = "hh", normalize = "mesh", only;
+    std::string method = "hh", normalize = "none", only;
     bool dump = false, intervals = false;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
@@ -78,7 +79,7 @@ int main(int argc, char** argv)
         else if (arg == "--intervals") intervals = true;
         else if (arg == "--first-seed" && a + 1 < argc) first_seed = std::atoi(argv[++a]);
         else {
-            std::fprintf(stderr, "usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|quadratic|bayes] [--normalize none|mesh] [--quick] [--only fixed|fitted] [--dump] [--intervals]\n");
+            std::fprintf(stderr, "usage: coverage [--seeds N] [--first-seed K] [--method hh|hh-profile|line|bayes] [--normalize none|mesh] [--quick] [--only fixed|fitted] [--dump] [--intervals]\n");
             return 2;
         }
     }
@@ -91,7 +92,7 @@ int main(int argc, char** argv)
     std::printf("# method %s normalize %s seeds %d..%d coverage %s\n", method.c_str(), normalize.c_str(), first_seed,
                 first_seed + seeds - 1, intervals ? "intervals" : "errors");
     std::printf("# truth rho %g nu %g ec %g; 7 curves (Delta 0.8 ... 0.2) x 11 scales, ratio 2\n", rho0, nu0, ec0);
-    std::printf("# noise errors ec n failed rho_1s rho_2s rho_pull nu_1s nu_2s nu_pull ec_1s ec_2s ec_pull cpu_s\n");
+    std::printf("# noise errors ec n failed rho_1s rho_2s rho_pull nu_1s nu_2s nu_pull ec_1s ec_2s ec_pull rejected cpu_s\n");
     Tally total[2];
     for (const Config& c : configs) {
         Tally t;
@@ -122,13 +123,14 @@ int main(int argc, char** argv)
                     }
                 } else {
                     CollapseOptions o;
-                    o.quadratic = method == "quadratic";
+                    if (method == "line") o.interpolant = Interpolant::line;
                     CollapseProblem problem(prep.fit, o);
                     FitResult r = fit_collapse(problem, s);
                     p = r.p;
                     e = r.err;
                     flags = r.unconstrained;
                     quality = r.q.S;
+                    if (r.rejected) ++t.rejected;
                     for (int k = 0; k < 2; ++k) lo[k] = r.interval_lo[k], hi[k] = r.interval_hi[k];
                     if (dump && c.fit_ec) {
                         // Profile chi2 at the true ec (rho, nu refitted), in units of the rise of 1 sigma.
@@ -136,7 +138,7 @@ int main(int argc, char** argv)
                         t.fit_ec = false;
                         t.errors = false;
                         const FitResult at = fit_collapse(problem, t);
-                        truth_rise = r.q.npoints * (at.q.S - r.q.S) / (2 * std::max(1.0, r.q.S));
+                        truth_rise = r.q.weight * (at.q.S - r.q.S) / (2 * r.birge * r.birge);
                     }
                 }
             } catch (const Failure&) {
@@ -173,11 +175,12 @@ int main(int argc, char** argv)
             if (d == 2 && !c.fit_ec) std::printf(" - - -");
             else std::printf(" %.1f %.1f %+.2f", frac(t.in1[d], t.n), frac(t.in2[d], t.n), t.n ? t.pull[d] / t.n : 0);
         }
-        std::printf(" %.1f\n", t.seconds);
+        std::printf(" %d %.1f\n", t.rejected, t.seconds);
         std::fflush(stdout);
         Tally& all = total[c.fit_ec];
         all.n += t.n;
         all.failed += t.failed;
+        all.rejected += t.rejected;
         all.seconds += t.seconds;
         for (int d = 0; d < 3; ++d) {
             all.in1[d] += t.in1[d];
@@ -193,7 +196,7 @@ int main(int argc, char** argv)
             if (d == 2 && !f) std::printf(" - - -");
             else std::printf(" %.1f %.1f %+.2f", 100.0 * t.in1[d] / t.n, 100.0 * t.in2[d] / t.n, t.pull[d] / t.n);
         }
-        std::printf(" %.1f\n", t.seconds);
+        std::printf(" %d %.1f\n", t.rejected, t.seconds);
     }
     return 0;
 }

@@ -1,31 +1,73 @@
 // gran-collapse: exponents rho, nu (and ec) of the data collapse of curves at several eps1.
+#include <algorithm>
 #include <optional>
+#include <ostream>
+#include <string>
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "io/numbers.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
 #include "scaling/bayes.hpp"
 #include "scaling/bootstrap.hpp"
 #include "scaling/collapse.hpp"
 
+namespace {
+
+/// The profiles of --profile: per fitted parameter a block "# profile NAME", a header
+/// "# value quality chi2 rho nu ec", 101 rows over the search box (chi2 = N (S - S_min)
+/// in units of 2 B, B the Birge factor squared: 1 and 4 are the one- and two-sigma levels;
+/// rows where nothing passes the overlap safeguard are left out), blocks separated by two
+/// blank lines (gnuplot's index).
+void write_profiles(std::ostream& out, const gran::scaling::CollapseProblem& problem,
+                    const gran::scaling::FitSettings& settings, const gran::scaling::FitResult& fit)
+{
+    const char* names[3] = {"rho", "nu", "ec"};
+    const double unit = 2 * fit.birge * fit.birge;
+    std::string text = "# quality_min " + gran::cli::format_number(fit.q.S) + " weight " +
+                       gran::cli::format_number(fit.q.weight) + " unit " + gran::cli::format_number(unit) + "\n";
+    for (int d = 0; d < (settings.fit_ec ? 3 : 2); ++d) {
+        if (d > 0) text += "\n\n";
+        text += std::string("# profile ") + names[d] + "\n# value quality chi2 rho nu ec\n";
+        for (const auto& r : gran::scaling::profile_scan(problem, settings, fit, d, 101)) {
+            if (!r.ok) continue;
+            const double chi2 = std::max(fit.q.weight * (r.S - fit.q.S) / unit, 0.0);
+            for (double v : {r.value, r.S, chi2, r.p.rho, r.p.nu, r.p.ec}) {
+                gran::io::append_number(text, v);
+                text += ' ';
+            }
+            text.back() = '\n';
+        }
+    }
+    out << text;
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
     gran::cli::Tool tool("gran-collapse", "[OPTION]... [LONGTABLE]",
         "Find the exponents of the collapse <X>(L, eps1) = L^-rho H(L Delta^nu), Delta = (ec - eps1)/ec,\n"
         "of the curves in LONGTABLE (gran-mean outputs tagged with eps1, joined with cat;\n"
-        "- or nothing for standard input). Each curve is divided by its own mesh-scale value\n"
-        "(the row with W = 0, else the smallest L) unless --normalize none. The quality is the\n"
-        "Houdayer-Hartmann measure S on ln x = ln(L Delta^nu), ln y = ln(<X> L^rho), with a\n"
+        "- or nothing for standard input). The raw means are fitted (the form holds for them);\n"
+        "--normalize mesh divides each curve by its own mesh-scale value (the row with W = 0,\n"
+        "else the smallest L) first. The quality S is Houdayer-Hartmann's on ln x = ln(L Delta^nu),\n"
+        "ln y = ln(<X> L^rho), made continuous: each point against the other curves' cubic\n"
+        "interpolants, whose weights go smoothly to 0 at the ends of each curve (no notches);\n"
         "minimum-overlap safeguard; S is minimised over a grid, then locally (NLopt Subplex).\n"
-        "Errors: with --bootstrap N --samples FILE, the standard deviation of N full refits of\n"
-        "resampled samples; otherwise 4 max(1, S) H^-1 (times 1.5^2 with --fit-ec), H the Hessian of N S at the minimum\n"
-        "(or the profile of N S where it is not positive definite). --method bayes instead\n"
-        "maximises the likelihood of a Gaussian-process master curve (Harada 2011) and\n"
-        "reports the posterior's standard deviations (Laplace approximation). An exponent\n"
-        "the data do not bound is named on a '# unconstrained' line, with the error of a\n"
-        "value anywhere in the search box (and exit 1 with --strict).");
-    std::string input = "-", output, y, exclude, normalize = "mesh", collapsed, samples, local_fit = "line", method = "hh";
+        "Verdict: chi2 = N S / 2 over dof = N / 2 - parameters; '# verdict rejected' when\n"
+        "chi2/dof > 1 + 3 sqrt(2/dof) (no bootstrap then). Errors: with --bootstrap N --samples\n"
+        "FILE, the standard deviation of N full refits of resampled samples; otherwise from\n"
+        "4 B H^-1, H the Hessian of N S at the minimum (or the profile of N S where it is not\n"
+        "positive definite, and always with --fit-ec); both times the Birge factor sqrt(B),\n"
+        "B = max(1, chi2/dof) ('# birge' line when above 1). --method bayes instead maximises\n"
+        "the likelihood of a Gaussian-process master curve (Harada 2011) and reports the\n"
+        "posterior's standard deviations (Laplace approximation). A parameter the data bound on\n"
+        "one side only is a two-sigma limit on a '# bound NAME lower|upper VALUE' line; one\n"
+        "bound on neither side is '# bound NAME none' and named on '# unconstrained', with the\n"
+        "error of a value anywhere in the search box (exit 1 for either with --strict).");
+    std::string input = "-", output, y, exclude, normalize = "none", collapsed, samples, local_fit = "cubic", method = "hh", profile;
     std::optional<double> ec;
     bool fit_ec = false, strict = false;
     double ec_min = 0, ec_max = 0, max_eps = 1e300, l_min = 0;
@@ -44,10 +86,11 @@ int main(int argc, char** argv)
     tool.option("x-max", options.x_max, "X", "leave out points with L Delta^nu > X", false);
     tool.option("exclude-eps", exclude, "LIST", "leave out the curves at these eps1 (comma-separated)");
     tool.option("max-eps", max_eps, "E", "leave out the curves with eps1 > E (saturated)", false);
-    tool.option("normalize", normalize, "HOW", "mesh (divide by the mesh-scale value) or none");
+    tool.option("normalize", normalize, "HOW", "none (fit the raw means) or mesh (divide by the mesh-scale value)");
     tool.option("min-overlap", options.min_overlap, "F", "fraction of the points that must be compared");
     tool.option("method", method, "M", "hh (Houdayer-Hartmann quality) or bayes (Gaussian-process likelihood)");
-    tool.option("local-fit", local_fit, "HOW", "line (Houdayer-Hartmann) or quadratic (less interpolation bias)");
+    tool.option("local-fit", local_fit, "HOW",
+                "each curve's interpolant: cubic (exact for parabolas; 'quadratic' is the same) or line");
     tool.option("rho-min", settings.rho_min, "R", "search box of rho");
     tool.option("rho-max", settings.rho_max, "R", "search box of rho");
     tool.option("nu-min", settings.nu_min, "V", "search box of nu");
@@ -55,6 +98,8 @@ int main(int argc, char** argv)
     tool.option("grid", grid, "N", "grid points per exponent (ec: N/2 or more)");
     tool.output_option(output);
     tool.output_file_option("collapsed", collapsed, "FILE", "write the collapsed points 'eps1 delta x y yerr used'");
+    tool.output_file_option("profile", profile, "FILE",
+                            "write the profile of S over each parameter (the others minimised), one block each");
     tool.option("bootstrap", bootstrap, "N", "bootstrap replicates over samples (needs --samples)");
     tool.option("samples", samples, "FILE", "per-sample long table (gran-mean --per-sample, joined with cat)");
     tool.flag("strict", strict, "exit 1 when an exponent is not determined by the data");
@@ -62,14 +107,16 @@ int main(int argc, char** argv)
     tool.threads_option(settings.threads);
     tool.positional("longtable", input);
     tool.epilog("Reads:  eps1 L COLUMN COLUMN_err [W] [level]\n"
-                "Writes: '# param value err' then rows rho nu ec quality npoints ncurves (text)");
+                "Writes: '# param value err' then rows rho nu ec quality npoints ncurves dof quality_per_dof (text)");
     tool.example("cat mean-*.txt | gran-collapse --y shear --fit-ec --max-eps 0.03 --collapsed c.txt");
+    namespace sc = gran::scaling;
     return tool.run(argc, argv, [&] {
-        namespace sc = gran::scaling;
         gran::cli::require(ec.has_value() != fit_ec, "give exactly one of --ec EPS and --fit-ec");
         gran::cli::require(normalize == "mesh" || normalize == "none", "--normalize must be 'mesh' or 'none'");
-        gran::cli::require(local_fit == "line" || local_fit == "quadratic", "--local-fit must be 'line' or 'quadratic'");
-        options.quadratic = local_fit == "quadratic";
+        gran::cli::require(local_fit == "line" || local_fit == "cubic" || local_fit == "quadratic",
+                           "--local-fit must be 'cubic' or 'line'");
+        if (local_fit == "quadratic") local_fit = "cubic";
+        options.interpolant = local_fit == "line" ? sc::Interpolant::line : sc::Interpolant::cubic;
         gran::cli::require(method == "hh" || method == "bayes", "--method must be 'hh' or 'bayes'");
         gran::cli::require(method == "hh" || bootstrap == 0, "--method bayes gives posterior errors: no --bootstrap");
         gran::cli::require((bootstrap > 0) == !samples.empty(), "--bootstrap N and --samples FILE go together");
@@ -106,17 +153,30 @@ int main(int argc, char** argv)
                                               : sc::fit_collapse(problem, settings);
         std::vector<std::pair<std::string, std::string>> meta{{"y", y}, {"normalize", normalize}};
         if (method == "bayes") meta.emplace_back("method", "bayes");
-        if (options.quadratic) meta.emplace_back("local-fit", local_fit);
-        if (bootstrap > 0) {
+        if (options.interpolant == sc::Interpolant::line) meta.emplace_back("local-fit", local_fit);
+        if (method == "bayes") sc::judge_fit(fit, fit_ec ? 3 : 2);
+        // The verdict first: a rejected collapse gets no bootstrap (its spread would be that of
+        // minima of a quality that does not describe the data).
+        meta.emplace_back("verdict", std::string(fit.rejected ? "rejected" : "accepted") + " quality_per_dof " +
+                                         gran::cli::format_number(fit.quality_per_dof) + " level " +
+                                         gran::cli::format_number(fit.reject_level));
+        if (bootstrap > 0 && fit.rejected) {
+            meta.emplace_back("errors", std::string(fit.hessian ? "curvature" : "profile") + " (no bootstrap: rejected)");
+        } else if (bootstrap > 0) {
             const sc::SampleTable st = sc::read_samples(gran::io::read_table(samples), y);
             sc::check_samples_match(st, raw);
             auto boot = sc::bootstrap_collapse(st, how, options, settings, fit.p, bootstrap, seed);
-            fit.err = boot.err;
+            // The spread over samples, times the Birge factor of the data's fit.
+            fit.err = {boot.err.rho * fit.birge, boot.err.nu * fit.birge, boot.err.ec * fit.birge};
             sc::widen_unconstrained(fit, settings);
             meta.emplace_back("errors", "bootstrap " + std::to_string(boot.replicates) + " seed " + std::to_string(seed));
         } else {
             meta.emplace_back("errors", method == "bayes" ? "posterior" : fit.hessian ? "curvature" : "profile");
-            if (method != "bayes" && !fit.hessian) {
+        }
+        if (method != "bayes" && fit.birge > 1 && !fit.rejected)
+            meta.emplace_back("birge", gran::cli::format_number(fit.birge));
+        if (method != "bayes" && (bootstrap == 0 || fit.rejected)) {
+            if (!fit.hessian) {
                 // The profile's one- and two-sigma intervals, lopsided where the valley is
                 // (the err column is their Gaussian equivalent: docs/scaling.md).
                 for (int k = 0; k < 2; ++k) {
@@ -134,13 +194,25 @@ int main(int argc, char** argv)
         }
         // A minimum on the edge of the search box is no minimum: say so in the output.
         if (!fit.at_bound.empty()) meta.emplace_back("at-bound", fit.at_bound);
-        // An exponent the data do not bound is reported as such, never as a small error.
-        if (!fit.unconstrained.empty()) {
-            meta.emplace_back("unconstrained", fit.unconstrained);
-            if (strict)
-                throw gran::Failure("not determined by the data: " + fit.unconstrained +
-                                    " (the collapse quality stays flat up to the edge of the search box)");
+        // A parameter the data bound on one side only is a limit, never a value with an error.
+        std::string bounded;
+        if (method != "bayes") {
+            const char* names[3] = {"rho", "nu", "ec"};
+            for (int d = 0; d < (fit_ec ? 3 : 2); ++d) {
+                const sc::Bound& b = fit.bound[d];
+                if (b.side == sc::Bound::determined) continue;
+                std::string text = std::string(names[d]) + " ";
+                if (b.side == sc::Bound::none) text += "none";
+                else text += std::string(b.side == sc::Bound::lower ? "lower " : "upper ") + gran::cli::format_number(b.value);
+                meta.emplace_back("bound", text);
+                if (b.side != sc::Bound::none) bounded += std::string(bounded.empty() ? "" : " ") + names[d];
+            }
         }
+        // An exponent the data do not bound is reported as such, never as a small error.
+        if (!fit.unconstrained.empty()) meta.emplace_back("unconstrained", fit.unconstrained);
+        if (strict && (!fit.unconstrained.empty() || !bounded.empty()))
+            throw gran::Failure("not determined by the data: " + fit.unconstrained + (fit.unconstrained.empty() || bounded.empty() ? "" : " ") +
+                                bounded + " (the collapse quality does not rise by two sigma before the edge of the search box)");
         // Both outputs are complete before either is renamed into place.
         gran::io::Output out(output);
         sc::write_collapse_report(out.stream(), fit, fit_ec, meta);
@@ -149,6 +221,12 @@ int main(int argc, char** argv)
             c.emplace(collapsed);
             sc::write_collapsed(c->stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));
             c->commit();
+        }
+        std::optional<gran::io::Output> pr;
+        if (!profile.empty()) {
+            pr.emplace(profile);
+            write_profiles(pr->stream(), problem, settings, fit);
+            pr->commit();
         }
         out.commit();
     });

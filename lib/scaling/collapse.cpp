@@ -1,6 +1,7 @@
 #include "scaling/collapse.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <Eigen/Cholesky>
@@ -21,6 +22,19 @@ constexpr double rejected = 1e30;
 /// sum compares every pair of overlapping points twice (each against the other's curve),
 /// so N S counts the information in the data about twice.
 constexpr double curvature_calibration = 2;
+/// The verdict's level: a collapse is rejected when its chi2 per degree of freedom lies
+/// this many standard deviations, sqrt(2 / dof), above 1.
+constexpr double reject_sigmas = 3;
+} // namespace
+
+namespace {
+/// C1 smoothstep: 0 for z <= 0, 1 for z >= 1.
+double smooth_step(double z)
+{
+    if (z <= 0) return 0;
+    if (z >= 1) return 1;
+    return z * z * (3 - 2 * z);
+}
 } // namespace
 
 CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) : m_options(options)
@@ -39,8 +53,33 @@ CollapseProblem::CollapseProblem(const CurveSet& set, CollapseOptions options) :
             lc.own_var.push_back(reference ? 0.0 : lc.s.back() * lc.s.back());
             lc.tied.push_back(normalised && !p.mesh);
         }
+        const std::size_t n = lc.lnL.size();
+        if (n == 0) continue;
+        // The slope of the interpolant at each point: the derivative of the parabola through
+        // the point and its two neighbours (one-sided at the ends), a fixed linear combination
+        // of three consecutive Y (the spacing in ln x is that in ln L, whatever nu and ec).
+        lc.slope_base.assign(n, 0);
+        lc.slope_coef.assign(n, {0, 0, 0});
+        if (n == 2) {
+            const double h = lc.lnL[1] - lc.lnL[0];
+            lc.slope_coef[0] = lc.slope_coef[1] = {-1 / h, 1 / h, 0};
+        } else if (n >= 3) {
+            // Derivative at X_a of the parabola through (X_b, X_b+1, X_b+2): Lagrange weights.
+            auto parabola = [&](std::size_t b, std::size_t a) {
+                const double x0 = lc.lnL[b], x1 = lc.lnL[b + 1], x2 = lc.lnL[b + 2], x = lc.lnL[a];
+                return std::array<double, 3>{((x - x1) + (x - x2)) / ((x0 - x1) * (x0 - x2)),
+                                             ((x - x0) + (x - x2)) / ((x1 - x0) * (x1 - x2)),
+                                             ((x - x0) + (x - x1)) / ((x2 - x0) * (x2 - x1))};
+            };
+            for (std::size_t a = 0; a < n; ++a) {
+                const std::size_t b = a == 0 ? 0 : a == n - 1 ? n - 3 : a - 1;
+                lc.slope_base[a] = b;
+                lc.slope_coef[a] = parabola(b, a);
+            }
+        }
+        lc.mean_step = n > 1 ? (lc.lnL.back() - lc.lnL.front()) / static_cast<double>(n - 1) : 0;
         m_normalised = m_normalised || normalised;
-        if (!lc.lnL.empty()) m_curves.push_back(std::move(lc));
+        m_curves.push_back(std::move(lc));
     }
 }
 
@@ -54,11 +93,8 @@ double CollapseProblem::max_eps1() const
 Quality CollapseProblem::quality(const CollapseParams& p) const
 {
     const std::size_t nc = m_curves.size();
-    // Per curve: the shift of ln x, and the admitted range [lo, hi) of its points
-    // (x grows with L within a curve, so a window on x is a contiguous range).
-    std::vector<double> shift(nc, 0);
-    std::vector<std::size_t> lo(nc, 0), hi(nc, 0);
-    std::vector<std::vector<double>> X(nc), Y(nc);
+    std::vector<char> in(nc, 0);
+    std::vector<std::vector<double>> X(nc), Y(nc), win(nc);
     const double ln_xmin = m_options.x_min > 0 ? std::log(m_options.x_min) : -INFINITY;
     const double ln_xmax = std::log(m_options.x_max);
     Quality q;
@@ -67,132 +103,132 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
         const auto& c = m_curves[i];
         const double delta = (p.ec - c.eps1) / p.ec;
         if (!(delta > 0) || delta < m_options.min_delta) continue;
-        shift[i] = p.nu * std::log(delta);
+        in[i] = 1;
+        const double shift = p.nu * std::log(delta);
         const std::size_t n = c.lnL.size();
         X[i].resize(n);
         Y[i].resize(n);
+        win[i].resize(n);
+        std::size_t inside = 0;
         for (std::size_t j = 0; j < n; ++j) {
-            X[i][j] = c.lnL[j] + shift[i];
+            X[i][j] = c.lnL[j] + shift;
             Y[i][j] = c.lny[j] + p.rho * c.lnL[j];
+            // The x window, its edges softened over one mean step of the curve so that a
+            // point leaves it continuously.
+            double w = 1;
+            const double h = c.mean_step > 0 ? c.mean_step : 1;
+            if (std::isfinite(ln_xmin)) w *= smooth_step((X[i][j] - ln_xmin) / h);
+            if (std::isfinite(ln_xmax)) w *= smooth_step((ln_xmax - X[i][j]) / h);
+            win[i][j] = w;
+            q.admitted += w;
+            inside += w > 0;
         }
-        lo[i] = std::lower_bound(X[i].begin(), X[i].end(), ln_xmin) - X[i].begin();
-        hi[i] = std::upper_bound(X[i].begin(), X[i].end(), ln_xmax) - X[i].begin();
-        q.admitted += hi[i] - lo[i];
         ++q.curves;
         // A curve that passes min_delta must keep two points in the x window, so that
         // no curve can be slid out of the window.
-        if (hi[i] < lo[i] + 2) every_curve_compared = false;
+        if (inside < 2) every_curve_compared = false;
     }
-    // The bracketing points of one comparison (only kept for normalised curves).
-    struct Used {
-        std::size_t k, t;
-        double u, w;
-    };
-    std::vector<Used> used;
-    std::vector<double> b;
+    const bool cubic = m_options.interpolant == Interpolant::cubic;
+    // Offsets of normalised curves (see the header): sum W (r + b.delta)^2 / var.
     Eigen::MatrixXd A;
     Eigen::VectorXd g;
     if (m_normalised) {
         A = Eigen::MatrixXd::Zero(nc, nc);
         g = Eigen::VectorXd::Zero(nc);
     }
+    std::vector<double> coef, b;
+    struct Term {
+        std::size_t k;
+        double a, y, v_full, v_own, tied; // weight, value, variances, sum of tied coefficients
+    };
+    std::vector<Term> terms;
     double sum = 0;
     for (std::size_t i = 0; i < nc; ++i) {
-        std::size_t compared = 0;
-        for (std::size_t j = lo[i]; j < hi[i]; ++j) {
+        if (!in[i]) continue;
+        const auto& ci = m_curves[i];
+        double compared = 0;
+        for (std::size_t j = 0; j < X[i].size(); ++j) {
+            if (!(win[i][j] > 0)) continue;
             const double x0 = X[i][j];
-            // Weighted straight line through the bracketing points of the other curves,
-            // in u = X - x0 so that its value at x0 is the intercept.
-            double W = 0, Wu = 0, Wuu = 0, Wu3 = 0, Wu4 = 0, Wy = 0, Wuy = 0, Wuuy = 0;
-            int contributing = 0;
-            used.clear();
+            terms.clear();
+            double reach = 0; // sum of the other curves' taper weights at x0
             for (std::size_t k = 0; k < nc; ++k) {
-                if (k == i || hi[k] < lo[k] + 2) continue;
-                const auto first = X[k].begin() + lo[k], last = X[k].begin() + hi[k];
-                std::size_t m = std::upper_bound(first, last, x0) - X[k].begin();
-                if (m == lo[k]) continue;           // x0 left of the curve
-                if (m == hi[k]) {                   // right of it, or on its last point
-                    if (X[k][hi[k] - 1] != x0) continue;
-                    m = hi[k] - 1;
+                if (k == i || !in[k]) continue;
+                const auto& ck = m_curves[k];
+                const std::size_t n = ck.lnL.size();
+                if (n < 2) continue;
+                const auto& Xk = X[k];
+                if (!(x0 > Xk.front() && x0 < Xk.back())) continue;
+                // Weight of curve k at x0: rises smoothly from 0 over its first interval and
+                // falls to 0 over its last, so that a point enters and leaves the comparison
+                // continuously as the exponents change.
+                const double wk = smooth_step((x0 - Xk[0]) / (Xk[1] - Xk[0])) *
+                                  smooth_step((Xk[n - 1] - x0) / (Xk[n - 1] - Xk[n - 2]));
+                if (!(wk > 0)) continue;
+                const std::size_t t = static_cast<std::size_t>(std::upper_bound(Xk.begin(), Xk.end(), x0) - Xk.begin()) - 1;
+                const double h = Xk[t + 1] - Xk[t], u = (x0 - Xk[t]) / h;
+                coef.assign(n, 0.0);
+                if (cubic) {
+                    // Cubic Hermite with the parabolic slopes: C1, exact for parabolas.
+                    const double u2 = u * u, u3 = u2 * u;
+                    coef[t] += 2 * u3 - 3 * u2 + 1;
+                    coef[t + 1] += -2 * u3 + 3 * u2;
+                    const double m0 = h * (u3 - 2 * u2 + u), m1 = h * (u3 - u2);
+                    for (int e = 0; e < 3; ++e) {
+                        if (ck.slope_base[t] + e < n) coef[ck.slope_base[t] + e] += m0 * ck.slope_coef[t][e];
+                        if (ck.slope_base[t + 1] + e < n) coef[ck.slope_base[t + 1] + e] += m1 * ck.slope_coef[t + 1][e];
+                    }
+                } else {
+                    coef[t] = 1 - u;
+                    coef[t + 1] = u;
                 }
-                ++contributing;
-                for (std::size_t t = m - 1; t <= m; ++t) {
-                    const double u = X[k][t] - x0, w = 1 / (m_curves[k].s[t] * m_curves[k].s[t]);
-                    const double yk = Y[k][t];
-                    W += w;
-                    Wu += w * u;
-                    Wuu += w * u * u;
-                    Wu3 += w * u * u * u;
-                    Wu4 += w * u * u * u * u;
-                    Wy += w * yk;
-                    Wuy += w * u * yk;
-                    Wuuy += w * u * u * yk;
-                    if (m_normalised) used.push_back({k, t, u, w});
+                Term term{k, 0, 0, 0, 0, 0};
+                for (std::size_t s = 0; s < n; ++s) {
+                    if (coef[s] == 0) continue;
+                    term.y += coef[s] * Y[k][s];
+                    term.v_full += coef[s] * coef[s] * ck.s[s] * ck.s[s];
+                    term.v_own += coef[s] * coef[s] * ck.own_var[s];
+                    if (ck.tied[s]) term.tied += coef[s];
                 }
+                if (!(term.v_full > 0)) continue;
+                term.a = wk / term.v_full;
+                reach += wk;
+                terms.push_back(term);
             }
-            if (contributing == 0) continue;
-            double y_fit = 0, v_fit = 0;
-            // y_fit = sum_t (a0 + a1 u_t + a2 u_t^2) w_t Y_t: the coefficients of the fit's value.
-            double a0 = 0, a1 = 0, a2 = 0;
-            bool fitted = false;
-            if (m_options.quadratic && contributing >= 2) {
-                // Weighted parabola a + b u + c u^2; its value at u = 0 is a, with variance (M^-1)_00.
-                const double c00 = Wuu * Wu4 - Wu3 * Wu3, c01 = Wuu * Wu3 - Wu * Wu4, c02 = Wu * Wu3 - Wuu * Wuu;
-                const double det = W * c00 + Wu * c01 + Wuu * c02;
-                if (det > 1e-12 * W * Wuu * Wu4) {
-                    y_fit = (c00 * Wy + c01 * Wuy + c02 * Wuuy) / det;
-                    v_fit = c00 / det;
-                    a0 = c00 / det, a1 = c01 / det, a2 = c02 / det;
-                    fitted = true;
-                }
-            }
-            if (!fitted) {
-                const double D = W * Wuu - Wu * Wu;
-                if (!(D > 0)) continue;
-                y_fit = (Wuu * Wy - Wu * Wuy) / D;
-                v_fit = Wuu / D;
-                a0 = Wuu / D, a1 = -Wu / D;
-            }
-            const auto& ci = m_curves[i];
-            double v_point = ci.s[j] * ci.s[j];
+            if (terms.empty()) continue;
+            // The other curves' interpolants, averaged with weights taper / variance.
+            double asum = 0, y_fit = 0;
+            for (const auto& t : terms) asum += t.a, y_fit += t.a * t.y;
+            y_fit /= asum;
+            double v_fit = 0;
+            for (const auto& t : terms) v_fit += t.a * t.a * t.v_own;
+            v_fit /= asum * asum;
+            const double W = win[i][j] * std::min(reach, 1.0);
+            const double var = ci.own_var[j] + v_fit;
+            if (!(var > 0)) continue; // a mesh point against other mesh points only: no information
             const double r = Y[i][j] - y_fit;
             if (m_normalised) {
-                // Each point's own noise (the mesh point is exact): Var(y_fit) = sum_t c_t^2 own_t.
-                // The mesh value's noise, shared by a curve, is the offset delta_k fitted below;
-                // r depends on it through b: +1 for the point's own curve, -sum_{t in k, tied} c_t
-                // for each bracketing curve k (a curve's two points are consecutive in `used`).
-                v_fit = 0;
+                // r depends on the offsets: +1 for the point's own curve (unless it is its
+                // mesh point), -(weight of curve k) * (sum of its tied coefficients) for each k.
                 b.assign(nc, 0.0);
                 if (ci.tied[j]) b[i] = 1;
-                for (std::size_t a = 0; a < used.size(); a += 2) {
-                    const auto& ck = m_curves[used[a].k];
-                    for (std::size_t e = a; e < a + 2; ++e) {
-                        const double c = (a0 + a1 * used[e].u + a2 * used[e].u * used[e].u) * used[e].w;
-                        v_fit += c * c * ck.own_var[used[e].t];
-                        if (ck.tied[used[e].t]) b[used[a].k] -= c;
-                    }
-                }
-                v_point = ci.own_var[j];
-                const double var = v_point + v_fit;
-                if (!(var > 0)) continue; // a mesh point against another curve's mesh point: no information
+                for (const auto& t : terms) b[t.k] -= t.a * t.tied / asum;
                 for (std::size_t a = 0; a < nc; ++a) {
                     if (b[a] == 0) continue;
-                    g(a) += b[a] * r / var;
-                    for (std::size_t c = 0; c < nc; ++c) A(a, c) += b[a] * b[c] / var;
+                    g(a) += W * b[a] * r / var;
+                    for (std::size_t c = 0; c < nc; ++c) A(a, c) += W * b[a] * b[c] / var;
                 }
-                sum += r * r / var;
-                ++compared;
-                continue;
             }
-            sum += r * r / (v_point + v_fit);
-            ++compared;
+            sum += W * r * r / var;
+            compared += W;
+            q.weight += W;
+            ++q.npoints;
         }
-        if (hi[i] > lo[i] && compared == 0) every_curve_compared = false;
-        q.npoints += compared;
+        if (compared == 0) every_curve_compared = false;
     }
     if (m_normalised) {
-        // Profile out the offsets: sum (r + b.delta)^2 / var + c sum delta_k^2 / norm_var_k is
-        // quadratic in delta, its minimum is sum r^2 / var - g^T A^-1 g. The prior term has
+        // Profile out the offsets: sum W (r + b.delta)^2 / var + c sum delta_k^2 / norm_var_k
+        // is quadratic in delta, its minimum is sum W r^2 / var - g^T A^-1 g. The prior term has
         // HH's factor c, since N S counts each comparison twice; a curve not normalised keeps
         // delta = 0 (its row of A is empty, g_k = 0).
         for (std::size_t k = 0; k < nc; ++k)
@@ -201,12 +237,10 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
         if (llt.info() == Eigen::Success) sum -= g.dot(llt.solve(g));
         sum = std::max(sum, 0.0);
     }
-    q.ok = q.curves >= 2 && q.npoints > 0 && every_curve_compared &&
-           static_cast<double>(q.npoints) >= m_options.min_overlap * static_cast<double>(q.admitted);
-    q.S = q.npoints ? sum / static_cast<double>(q.npoints) : INFINITY;
+    q.ok = q.curves >= 2 && q.weight > 0 && every_curve_compared && q.weight >= m_options.min_overlap * q.admitted;
+    q.S = q.weight > 0 ? sum / q.weight : INFINITY;
     return q;
 }
-
 void resolve_ec_range(const CollapseProblem& problem, FitSettings& s)
 {
     const double emax = problem.max_eps1();
@@ -392,48 +426,48 @@ double profile_objective(const std::vector<double>& free, std::vector<double>& /
 struct ProfileReach {
     double below1, above1; ///< distances to where the profile reaches 1 sigma^2 (rise)
     double below2, above2; ///< ... and 4 sigma^2 (4 rise)
+    bool closed_below = true, closed_above = true; ///< the 4 sigma^2 level is reached inside the box
 };
 
-/// Distances from x0 to the ends of the intervals where the profile of chi2 = N (S - S_min)
-/// over parameter d (the other parameters minimised at each value) stays below `rise`
-/// (one sigma) and 4 rise (two sigma), bounded by the search box. h: the curvature steps
-/// (where chi2 rises by about 4 max(1, S_min)). Each side is walked outwards from x0,
-/// every minimisation starting from the previous value's optimum with steps h: along a
-/// curved valley (nu against ec) the others move far, and restarting from x0 with small
-/// steps stuck on S's jumps and overstated chi2.
-ProfileReach profile_interval(const CollapseProblem& problem, const FitSettings& s, const std::vector<double>& x0,
-                              int d, const double* h, double N, double S0, double rise)
-{
-    const int dim = static_cast<int>(x0.size());
-    const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
-    // Local minimisation of the free parameters at a fixed value of parameter d, from x
-    // with initial steps `step`; returns S (rejected when nothing passes the safeguard).
-    auto refine = [&](double value, std::vector<double>& x, const std::vector<double>& step) {
-        ProfileObjective o{&problem, &s, d, value};
-        nlopt::opt opt(nlopt::LN_SBPLX, dim - 1);
-        std::vector<double> lo, hi;
-        for (int k = 0; k < dim; ++k)
-            if (k != d) lo.push_back(lower[k]), hi.push_back(upper[k]);
-        opt.set_lower_bounds(lo);
-        opt.set_upper_bounds(hi);
-        opt.set_initial_step(step);
-        opt.set_min_objective(profile_objective, &o);
-        opt.set_xtol_rel(1e-7);
-        opt.set_maxeval(1500);
-        double f = rejected;
-        try {
-            opt.optimize(x, f);
-        } catch (const std::exception&) {
-            // Keep the best value seen (NLopt leaves it in x / f).
-        }
-        return f;
-    };
-    // The profile at `value`: the better of a refinement from the previous value's optimum
-    // (free; walking along the valley) and refinements from the best points of a coarse
-    // grid of the free parameters over the box. The walk alone lost the (nu, ec) valley
-    // where it bends fast (ec just above the largest eps1): it overstated the profile there
-    // and ended the interval early, leaving the truth at -3 to -9 errors (bench-coverage).
-    auto profile = [&](double value, std::vector<double>& free) {
+/// The profile of S over parameter d: S minimised over the other parameters at a fixed
+/// value of d. h: the curvature steps (where chi2 rises by about 4 max(1, S_min)).
+class Profiler {
+public:
+    Profiler(const CollapseProblem& problem, const FitSettings& s, int d, const double* h)
+        : problem(problem), s(s), d(d), h(h), dim(s.fit_ec ? 3 : 2) {}
+
+    /// The minimum of S at `value` (rejected where nothing passes the safeguard); `free`
+    /// holds the other parameters: the start on entry, the optimum found on return.
+    double at(double value, std::vector<double>& free) const
+    {
+        const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
+        // Local minimisation of the free parameters at a fixed value of parameter d, from x
+        // with initial steps `step`; returns S (rejected when nothing passes the safeguard).
+        auto refine = [&](double value, std::vector<double>& x, const std::vector<double>& step) {
+            ProfileObjective o{&problem, &s, d, value};
+            nlopt::opt opt(nlopt::LN_SBPLX, dim - 1);
+            std::vector<double> lo, hi;
+            for (int k = 0; k < dim; ++k)
+                if (k != d) lo.push_back(lower[k]), hi.push_back(upper[k]);
+            opt.set_lower_bounds(lo);
+            opt.set_upper_bounds(hi);
+            opt.set_initial_step(step);
+            opt.set_min_objective(profile_objective, &o);
+            opt.set_xtol_rel(1e-7);
+            opt.set_maxeval(1500);
+            double f = rejected;
+            try {
+                opt.optimize(x, f);
+            } catch (const std::exception&) {
+                // Keep the best value seen (NLopt leaves it in x / f).
+            }
+            return f;
+        };
+        // The profile at `value`: the better of a refinement from the previous value's optimum
+        // (free; walking along the valley) and refinements from the best points of a coarse
+        // grid of the free parameters over the box. The walk alone lost the (nu, ec) valley
+        // where it bends fast (ec just above the largest eps1): it overstated the profile there
+        // and ended the interval early, leaving the truth at -3 to -9 errors (bench-coverage).
         std::vector<double> step, wide;
         for (int k = 0, f = 0; k < dim; ++k) {
             if (k == d) continue;
@@ -467,10 +501,37 @@ ProfileReach profile_interval(const CollapseProblem& problem, const FitSettings&
             const double f = refine(value, x, wide);
             if (f < best) best = f, free = x;
         }
+        return best;
+    }
+
+private:
+    const CollapseProblem& problem;
+    const FitSettings& s;
+    int d;
+    const double* h;
+    int dim;
+};
+
+/// Distances from x0 to the ends of the intervals where the profile of chi2 = N (S - S_min)
+/// over parameter d (the other parameters minimised at each value) stays below `rise`
+/// (one sigma) and 4 rise (two sigma), bounded by the search box. h: the curvature steps
+/// (where chi2 rises by about 4 max(1, S_min)). Each side is walked outwards from x0,
+/// every minimisation starting from the previous value's optimum with steps h: along a
+/// curved valley (nu against ec) the others move far, and restarting from x0 with small
+/// steps stuck on S's jumps and overstated chi2.
+ProfileReach profile_interval(const CollapseProblem& problem, const FitSettings& s, const std::vector<double>& x0,
+                              int d, const double* h, double N, double S0, double rise)
+{
+    const int dim = static_cast<int>(x0.size());
+    const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
+    const Profiler profiler(problem, s, d, h);
+    auto profile = [&](double value, std::vector<double>& free) {
+        const double best = profiler.at(value, free);
         return best < rejected ? N * (best - S0) : INFINITY;
     };
     // width[side][k]: the distance to where the profile first reaches (k + 1)^2 rise.
     double width[2][2];
+    bool closed[2] = {false, false};
     for (int side = 0; side < 2; ++side) {
         const double dir = side ? 1 : -1, edge = side ? upper[d] : lower[d];
         double prev = x0[d], prev_f = 0, step = h[d] / 4;
@@ -496,8 +557,9 @@ ProfileReach profile_interval(const CollapseProblem& problem, const FitSettings&
             prev = v, prev_f = std::max(f, 0.0);
             step *= 1.5;
         }
+        closed[side] = reached == 2;
     }
-    return {width[0][0], width[1][0], width[0][1], width[1][1]};
+    return {width[0][0], width[1][0], width[0][1], width[1][1], closed[0], closed[1]};
 }
 
 } // namespace
@@ -506,7 +568,8 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
 {
     const int dim = s.fit_ec ? 3 : 2;
     const std::vector<double> x0 = to_vector(fit.p, s.fit_ec);
-    const double N = static_cast<double>(fit.q.npoints);
+    judge_fit(fit, dim);
+    const double N = fit.q.weight;
     const double S0 = fit.q.S;
     const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
     // chi2 relative to the minimum; a point that fails the safeguard counts as very far.
@@ -520,7 +583,8 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
     // `reach` = 4 max(1, S_min) on average over both sides (the two-sigma contour of the
     // inflated errors), then a least-squares quadratic through chi2 on a grid of offsets
     // {-1, -1/2, 0, 1/2, 1} h in every direction; its Hessian is H.
-    const double scale = std::max(1.0, S0);
+    // The Birge factor: S per degree of freedom where it exceeds 1 (a misfit widens the errors).
+    const double scale = fit.birge * fit.birge;
     const double reach = 4 * scale;
     double h[3] = {0, 0, 0};
     for (int d = 0; d < dim; ++d) {
@@ -604,12 +668,16 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
         fit.interval_lo[k].*field[d] = lo;
         fit.interval_hi[k].*field[d] = hi;
     };
+    std::vector<ProfileReach> reach_of(dim);
+    std::vector<char> profiled(dim, 0);
     for (int d = 0; d < dim; ++d) {
         if (fit.hessian) {
             err[d] = std::sqrt(curvature_calibration * 2 * scale * inv(d, d));
             for (int k = 0; k < 2; ++k) set_interval(k, d, x0[d] - (k + 1) * err[d], x0[d] + (k + 1) * err[d]);
         } else { // no usable curvature (a curved or flat valley): the profile of chi2
             const ProfileReach r = profile_interval(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
+            reach_of[d] = r;
+            profiled[d] = 1;
             // A Gaussian-equivalent error: the half width of the one-sigma interval, or half
             // that of the two-sigma interval where the profile is flatter than a parabola
             // beyond one sigma (a shelf), so that two errors reach the two-sigma interval.
@@ -618,30 +686,68 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
             set_interval(1, d, x0[d] - r.below2, x0[d] + r.above2);
         }
     }
-    // An exponent the data do not bound: at an edge of the search box (the other
-    // parameters at the optimum) chi2 has not risen beyond what the noise of S alone
-    // gives. On curves without a crossover S is a random function of nu whose values
-    // scatter by sqrt(2/N) (so chi2 by sqrt(2N)): a rise below c max(1, S_min)
-    // (1 + 3 sqrt(2N)) does not tell the edge from the optimum. Its error is then that
-    // of a value anywhere in the box, (upper - lower)/sqrt(12), and it is named in
-    // fit.unconstrained.
+    // Which sides of each parameter the data bound. A side is open when the minimum lies on
+    // that edge of the box, when chi2 at that edge (the other parameters at the optimum) has
+    // not risen beyond what the noise of S alone gives (on curves without a crossover S is
+    // a random function of nu whose values scatter by sqrt(2/N), so chi2 by sqrt(2N): a rise
+    // below c B (1 + 3 sqrt(2N)), B the Birge factor squared, does not tell the edge from the
+    // optimum), or when the profile of chi2 does not reach the two-sigma level 4 c B before
+    // the edge. One side open: a one-sided two-sigma limit from the other side's profile
+    // (FitResult::bound); both open: not determined at all (fit.unconstrained).
     const char* names[3] = {"rho", "nu", "ec"};
     const double flat = curvature_calibration * scale * (1 + 3 * std::sqrt(2 * N));
     fit.unconstrained.clear();
     for (int d = 0; d < dim; ++d) {
-        // A minimum on the edge of the box is not a determination either.
-        bool open = (" " + fit.at_bound + " ").find(std::string(" ") + names[d] + " ") != std::string::npos;
-        for (double edge : {lower[d], upper[d]}) {
+        const bool pinned = (" " + fit.at_bound + " ").find(std::string(" ") + names[d] + " ") != std::string::npos;
+        const double tol = 1e-6 * (upper[d] - lower[d]);
+        bool open[2];
+        for (int side = 0; side < 2; ++side) {
+            const double edge = side ? upper[d] : lower[d];
+            open[side] = pinned && std::abs(x0[d] - edge) <= tol;
             std::vector<double> x = x0;
             x[d] = edge;
-            if (x0[d] != edge && chi2(x) < flat) open = true;
+            if (std::abs(x0[d] - edge) > tol && chi2(x) < flat) open[side] = true;
         }
-        if (!open) continue;
-        if (!fit.unconstrained.empty()) fit.unconstrained += ' ';
-        fit.unconstrained += names[d];
+        if ((open[0] || open[1] || pinned) && !profiled[d]) {
+            // The curvature's two-sigma interval is no evidence near an edge: the profile.
+            reach_of[d] = profile_interval(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
+            profiled[d] = 1;
+        }
+        if (profiled[d]) {
+            open[0] = open[0] || !reach_of[d].closed_below;
+            open[1] = open[1] || !reach_of[d].closed_above;
+        } else {
+            open[0] = open[0] || x0[d] - 2 * err[d] < lower[d];
+            open[1] = open[1] || x0[d] + 2 * err[d] > upper[d];
+        }
+        Bound& bd = fit.bound[d];
+        bd = {};
+        if (open[0] && open[1]) {
+            bd.side = Bound::none;
+            if (!fit.unconstrained.empty()) fit.unconstrained += ' ';
+            fit.unconstrained += names[d];
+        } else if (open[1]) {
+            bd.side = Bound::lower;
+            bd.value = x0[d] - (profiled[d] ? reach_of[d].below2 : 2 * err[d]);
+        } else if (open[0]) {
+            bd.side = Bound::upper;
+            bd.value = x0[d] + (profiled[d] ? reach_of[d].above2 : 2 * err[d]);
+        }
     }
     fit.err = {err[0], err[1], s.fit_ec ? err[2] : 0.0};
     widen_unconstrained(fit, s);
+}
+
+void judge_fit(FitResult& fit, int parameters)
+{
+    // N S counts each comparison about twice (c = 2): N S / c is the chi2 of N / c
+    // independent terms, of which the fit used `parameters`.
+    const double chi2 = fit.q.weight * fit.q.S / curvature_calibration;
+    fit.dof = fit.q.weight / curvature_calibration - parameters;
+    fit.quality_per_dof = fit.dof > 0 ? chi2 / fit.dof : INFINITY;
+    fit.reject_level = fit.dof > 0 ? 1 + reject_sigmas * std::sqrt(2 / fit.dof) : 0;
+    fit.rejected = !(fit.quality_per_dof <= fit.reject_level);
+    fit.birge = std::sqrt(std::max(1.0, std::isfinite(fit.quality_per_dof) ? fit.quality_per_dof : 1.0));
 }
 
 void widen_unconstrained(FitResult& fit, const FitSettings& s)
@@ -659,6 +765,59 @@ void widen_unconstrained(FitResult& fit, const FitSettings& s)
     widen("rho", &CollapseParams::rho, s.rho_min, s.rho_max);
     widen("nu", &CollapseParams::nu, s.nu_min, s.nu_max);
     if (s.fit_ec) widen("ec", &CollapseParams::ec, s.ec_min, s.ec_max);
+    // A one-sided limit: the interval runs from the bound to the open edge, and the error
+    // is half the distance from the optimum to the bound (the bound is a two-sigma one).
+    constexpr double CollapseParams::*field[3] = {&CollapseParams::rho, &CollapseParams::nu, &CollapseParams::ec};
+    const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
+    for (int d = 0; d < (s.fit_ec ? 3 : 2); ++d) {
+        const Bound& b = fit.bound[d];
+        if (b.side != Bound::lower && b.side != Bound::upper) continue;
+        const double x0 = fit.p.*field[d], half = std::abs(x0 - b.value) / 2;
+        fit.err.*field[d] = half;
+        if (b.side == Bound::lower) {
+            fit.interval_lo[1].*field[d] = b.value, fit.interval_hi[1].*field[d] = upper[d];
+            fit.interval_lo[0].*field[d] = x0 - half, fit.interval_hi[0].*field[d] = upper[d];
+        } else {
+            fit.interval_lo[1].*field[d] = lower[d], fit.interval_hi[1].*field[d] = b.value;
+            fit.interval_lo[0].*field[d] = lower[d], fit.interval_hi[0].*field[d] = x0 + half;
+        }
+    }
+}
+
+std::vector<ProfileRow> profile_scan(const CollapseProblem& problem, const FitSettings& s, const FitResult& fit, int d,
+                                     int points)
+{
+    const int dim = s.fit_ec ? 3 : 2;
+    const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
+    const double h[3] = {(upper[0] - lower[0]) / std::max(s.grid_rho - 1, 1),
+                         (upper[1] - lower[1]) / std::max(s.grid_nu - 1, 1),
+                         (upper[2] - lower[2]) / std::max(s.grid_ec, 1)};
+    const Profiler profiler(problem, s, d, h);
+    const std::vector<double> x0 = to_vector(fit.p, s.fit_ec);
+    std::vector<ProfileRow> rows(points);
+    // From the grid value nearest the optimum outwards on each side, every minimisation
+    // starting from its neighbour's optimum (following the valley).
+    const double span = upper[d] - lower[d];
+    const int centre = std::clamp(static_cast<int>(std::lround((x0[d] - lower[d]) / span * (points - 1))), 0, points - 1);
+    for (int dir : {-1, 1}) {
+        std::vector<double> free;
+        for (int k = 0; k < dim; ++k)
+            if (k != d) free.push_back(x0[k]);
+        for (int i = dir < 0 ? centre : centre + 1; i >= 0 && i < points; i += dir) {
+            const double v = points > 1 ? lower[d] + span * i / (points - 1) : x0[d];
+            std::vector<double> tried = free;
+            const double S = profiler.at(v, tried);
+            ProfileRow& r = rows[i];
+            r.value = v;
+            r.ok = S < rejected;
+            r.S = r.ok ? S : INFINITY;
+            std::vector<double> x;
+            for (int k = 0, f = 0; k < dim; ++k) x.push_back(k == d ? v : tried[f++]);
+            r.p = from_vector(x, s);
+            if (r.ok) free = tried;
+        }
+    }
+    return rows;
 }
 
 std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::vector<Curve>& excluded,
@@ -706,13 +865,16 @@ void write_collapse_report(std::ostream& out, const FitResult& fit, bool fit_ec,
         io::append_number(text, err);
         text += '\n';
     };
-    const double N = static_cast<double>(fit.q.npoints);
+    const double N = fit.q.weight;
     row("rho", fit.p.rho, fit.err.rho);
     row("nu", fit.p.nu, fit.err.nu);
     row("ec", fit.p.ec, fit_ec ? fit.err.ec : 0.0);
     row("quality", fit.q.S, std::sqrt(2 / N));
-    row("npoints", N, 0);
+    row("npoints", static_cast<double>(fit.q.npoints), 0);
     row("ncurves", static_cast<double>(fit.q.curves), 0);
+    // The verdict's numbers: chi2 / dof and its standard deviation for a good collapse.
+    row("dof", fit.dof, 0);
+    row("quality_per_dof", fit.quality_per_dof, fit.dof > 0 ? std::sqrt(2 / fit.dof) : 0.0);
     out << text;
 }
 

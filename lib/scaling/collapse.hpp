@@ -2,6 +2,7 @@
 // Delta = (ec - eps1)/ec: the Houdayer–Hartmann quality of a collapse, and its
 // minimisation over (rho, nu) or (rho, nu, ec) with uncertainties.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -15,22 +16,27 @@ struct CollapseParams {
     double rho = 0, nu = 1, ec = 1;
 };
 
+/// How each curve is interpolated where another curve's point is compared with it.
+enum class Interpolant {
+    cubic, ///< cubic Hermite with the slopes of the three-point parabolas (C1, exact for parabolas)
+    line,  ///< straight lines between consecutive points (Houdayer-Hartmann's)
+};
+
 /// What enters the quality, besides the curves themselves.
 struct CollapseOptions {
     double min_delta = 0;   ///< curves with Delta < min_delta are left out
     double x_min = 0;       ///< points with x = L Delta^nu outside [x_min, x_max] are left out
     double x_max = std::numeric_limits<double>::infinity();
-    double min_overlap = 0.5; ///< fraction of the admitted points that must be compared
-    /// Fit a weighted parabola instead of HH's straight line where two or more other
-    /// curves bracket a point (less interpolation bias when the errors are small).
-    bool quadratic = false;
+    double min_overlap = 0.5; ///< fraction of the admitted weight that must be compared
+    Interpolant interpolant = Interpolant::cubic;
 };
 
 /// The quality S and what it was computed from.
 struct Quality {
     double S = std::numeric_limits<double>::infinity();
-    std::size_t npoints = 0;   ///< points compared (terms in S)
-    std::size_t admitted = 0;  ///< points that passed min_delta and the x window
+    std::size_t npoints = 0;   ///< points with a comparison (weight > 0)
+    double weight = 0;         ///< sum of the comparison weights W: the effective number of terms, N
+    double admitted = 0;       ///< sum of the window weights of the curves that pass min_delta
     std::size_t curves = 0;    ///< curves that pass min_delta
     bool ok = false;           ///< the minimum-overlap safeguard holds
 };
@@ -41,12 +47,20 @@ class CollapseProblem {
 public:
     CollapseProblem(const CurveSet& set, CollapseOptions options);
 
-    /// Houdayer–Hartmann quality in log space, with X = ln(L Delta^nu), Y = ln(y L^rho)
-    /// and dY = yerr / y: for every admitted point (i, j), the two points of every other
-    /// curve that bracket X_ij are fitted by a weighted straight line (weights 1/dY^2),
-    /// giving Y_fit and its variance V at X_ij; then
-    ///     S = (1/N) sum (Y_ij - Y_fit)^2 / (dY_ij^2 + V)
-    /// over the N points that have at least one bracketing curve. Curves divided by their
+    /// A Houdayer–Hartmann quality in log space made continuous in the parameters, with
+    /// X = ln(L Delta^nu), Y = ln(y L^rho) and dY = yerr / y. Every other curve k whose
+    /// range of X contains X_ij is interpolated there (Interpolant: by default the cubic
+    /// Hermite through its points with the slopes of the three-point parabolas), giving
+    /// Y_k and its variance V_k = sum c_t^2 dY_t^2 (c_t the interpolant's coefficients);
+    /// curve k enters with the weight w_k = s((X - X_k,first) / h_first) s((X_k,last - X) / h_last)
+    /// (s the C1 smoothstep, h the curve's first and last intervals), which goes to 0 at the
+    /// ends of its range. Y_fit is the mean of the Y_k with weights a_k = w_k / V_k, of
+    /// variance V = sum a_k^2 V_k / (sum a_k)^2, and the point counts with the weight
+    /// W_ij = win_ij min(1, sum_k w_k) (win_ij the x window, softened over one mean step):
+    ///     S = sum W_ij (Y_ij - Y_fit)^2 / (dY_ij^2 + V) / sum W_ij,
+    /// N = sum W_ij (Quality::weight). Every term changes continuously with rho, nu and ec:
+    /// no notches where points of two curves coincide or enter and leave the overlap (the
+    /// old HH form, with a line through the bracketing pair, jumped there). Curves divided by their
     /// mesh value (Curve::norm_err = s_k > 0) carry that value's noise in every other
     /// point, the same for the whole curve: treated as independent per point it let the
     /// fit absorb it by sliding one curve (with ec fitted, ec towards the data). So the
@@ -76,6 +90,11 @@ private:
         std::vector<double> own_var;
         std::vector<char> tied;
         double norm_var = 0;
+        /// The interpolant's slope at point a is sum_e slope_coef[a][e] Y[slope_base[a] + e].
+        std::vector<std::size_t> slope_base;
+        std::vector<std::array<double, 3>> slope_coef;
+        double mean_step = 0; ///< mean spacing of ln L
+
     };
     std::vector<LogCurve> m_curves;
     bool m_normalised = false;  ///< some curve carries a normalisation error
@@ -98,6 +117,13 @@ struct FitSettings {
     bool errors = true;   ///< false: the optimum only (the bootstrap's refits)
 };
 
+/// What the data say about one parameter's range (the side of the box left open).
+struct Bound {
+    enum Side { determined, lower, upper, none };
+    Side side = determined; ///< lower: a lower limit (the upper side is open); none: neither side bounded
+    double value = 0;       ///< the two-sigma limit (lower, upper)
+};
+
 struct FitResult {
     CollapseParams p, err;
     /// The one- and two-sigma intervals [interval_lo[k], interval_hi[k]] (k = 0, 1) of each
@@ -110,7 +136,34 @@ struct FitResult {
     /// Names of the parameters the data do not bound inside the search box (chi2 stays
     /// within the one-sigma rise up to an edge); their errors are (upper - lower)/sqrt(12).
     std::string unconstrained;
+    /// Per fitted parameter (rho, nu, ec): bounded on both sides, or a one-sided limit.
+    Bound bound[3];
+    /// The verdict (judge_fit): N S / c is a chi2 of dof = N / c - parameters degrees of freedom.
+    double dof = 0, quality_per_dof = 0;
+    double reject_level = 0;  ///< the quality_per_dof above which the collapse is rejected
+    bool rejected = false;
+    double birge = 1;         ///< sqrt(max(1, quality_per_dof)): the factor applied to the errors
 };
+
+/// The goodness-of-fit verdict of a fit with `parameters` fitted parameters: with c = 2
+/// (every comparison counted twice), chi2 = N S / c over dof = N / c - parameters; the
+/// collapse is rejected when chi2 / dof > 1 + 3 sqrt(2 / dof), three standard deviations
+/// of a chi2 per degree of freedom above its mean (about 1 in 700 for a good collapse if
+/// it were Gaussian). birge = sqrt(max(1, chi2 / dof)) scales the errors of a fit that
+/// is not rejected but describes the data less well than their error bars.
+void judge_fit(FitResult& fit, int parameters);
+
+/// One point of a profile: S minimised over the other parameters at value.
+struct ProfileRow {
+    double value = 0, S = 0;
+    CollapseParams p; ///< where the minimum is
+    bool ok = false;  ///< some values of the others pass the safeguard
+};
+/// The profile of parameter d (0 rho, 1 nu, 2 ec) on `points` values evenly spread over
+/// the search box, walked outwards from the optimum (each minimisation starting from the
+/// neighbour's optimum, and from the best points of a coarse grid of the others).
+std::vector<ProfileRow> profile_scan(const CollapseProblem& problem, const FitSettings& settings, const FitResult& fit,
+                                     int d, int points);
 
 /// The default ec range when fitting it: (largest eps1, 2 * largest eps1], or the
 /// bounds given in settings. Throws Failure when ec cannot lie above the data.
@@ -167,9 +220,10 @@ std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::
 namespace gran::scaling {
 
 /// The contract's result table, as text: metadata lines, then "# param value err",
-/// then the rows rho, nu, ec, quality, npoints, ncurves (a word, then two numbers).
-/// ec has err 0 when it was fixed; quality's err is sqrt(2/N), the scatter of S
-/// expected for a collapse consistent with the error bars.
+/// then the rows rho, nu, ec, quality, npoints, ncurves, dof, quality_per_dof (a word,
+/// then two numbers). ec has err 0 when it was fixed; quality's err is sqrt(2/N), N the
+/// comparisons' total weight; quality_per_dof's err is sqrt(2/dof), the scatter of
+/// chi2/dof expected for a collapse consistent with the error bars (judge_fit).
 void write_collapse_report(std::ostream& out, const FitResult& fit, bool fit_ec,
                            const std::vector<std::pair<std::string, std::string>>& meta);
 

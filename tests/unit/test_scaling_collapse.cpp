@@ -93,7 +93,7 @@ TEST_CASE("the quadratic local fit is exact for a master curve that is a parabol
     auto f = family(0.5, 1.5, 0.05, [](double x) { return std::exp(0.3 * std::log(x) * std::log(x)); });
     CurveSet set = make_family(f);
     CollapseOptions line, quad;
-    quad.quadratic = true;
+    line.interpolant = Interpolant::line;
     Quality ql = CollapseProblem(set, line).quality({0.5, 1.5, 0.05});
     Quality qq = CollapseProblem(set, quad).quality({0.5, 1.5, 0.05});
     REQUIRE(ql.ok);
@@ -171,7 +171,7 @@ Coverage coverage_study(const Shape& shape, bool fit_ec, int seeds, double rel_e
         gran::Random random(seed);
         CurveSet set = make_family(f, &random);
         CollapseOptions options;
-        options.quadratic = quadratic;
+        options.interpolant = quadratic ? Interpolant::cubic : Interpolant::line;
         CollapseProblem problem(set, options);
         FitSettings s;
         s.fit_ec = fit_ec;
