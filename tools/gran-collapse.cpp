@@ -3,6 +3,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
@@ -16,7 +17,8 @@
 namespace {
 
 /// The profiles of --profile: per fitted parameter a block "# profile NAME", a header
-/// "# value quality chi2 rho nu ec", 101 rows over the search box (chi2 = N (S - S_min)
+/// "# value quality chi2 rho nu ec", rows at 101 values evenly over the search box and 80
+/// over the optimum -+ 8 errors (the valley; chi2 = N (S - S_min)
 /// in units of 2 B, B the Birge factor squared: 1 and 4 are the one- and two-sigma levels;
 /// rows where nothing passes the overlap safeguard are left out), blocks separated by two
 /// blank lines (gnuplot's index).
@@ -30,7 +32,16 @@ void write_profiles(std::ostream& out, const gran::scaling::CollapseProblem& pro
     for (int d = 0; d < (settings.fit_ec ? 3 : 2); ++d) {
         if (d > 0) text += "\n\n";
         text += std::string("# profile ") + names[d] + "\n# value quality chi2 rho nu ec\n";
-        for (const auto& r : gran::scaling::profile_scan(problem, settings, fit, d, 101)) {
+        const double lo[3] = {settings.rho_min, settings.nu_min, settings.ec_min},
+                     hi[3] = {settings.rho_max, settings.nu_max, settings.ec_max};
+        const double x0[3] = {fit.p.rho, fit.p.nu, fit.p.ec}, err[3] = {fit.err.rho, fit.err.nu, fit.err.ec};
+        std::vector<double> values;
+        for (int i = 0; i <= 100; ++i) values.push_back(lo[d] + (hi[d] - lo[d]) * i / 100);
+        for (int i = 0; i < 80; ++i) {
+            const double v = x0[d] + err[d] * 8 * (2 * (i + 0.5) / 80 - 1);
+            if (v > lo[d] && v < hi[d]) values.push_back(v);
+        }
+        for (const auto& r : gran::scaling::profile_scan(problem, settings, fit, d, values)) {
             if (!r.ok) continue;
             const double chi2 = std::max(fit.q.weight * (r.S - fit.q.S) / unit, 0.0);
             for (double v : {r.value, r.S, chi2, r.p.rho, r.p.nu, r.p.ec}) {

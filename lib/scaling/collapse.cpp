@@ -136,7 +136,7 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
         A = Eigen::MatrixXd::Zero(nc, nc);
         g = Eigen::VectorXd::Zero(nc);
     }
-    std::vector<double> coef, b;
+    std::vector<double> b;
     struct Term {
         std::size_t k;
         double a, y, v_full, v_own, tied; // weight, value, variances, sum of tied coefficients
@@ -167,28 +167,34 @@ Quality CollapseProblem::quality(const CollapseParams& p) const
                 if (!(wk > 0)) continue;
                 const std::size_t t = static_cast<std::size_t>(std::upper_bound(Xk.begin(), Xk.end(), x0) - Xk.begin()) - 1;
                 const double h = Xk[t + 1] - Xk[t], u = (x0 - Xk[t]) / h;
-                coef.assign(n, 0.0);
+                // The interpolant's coefficients on points first .. first + 5 (at most five
+                // consecutive points: the segment's two and their slopes' neighbours).
+                double coef[6] = {0, 0, 0, 0, 0, 0};
+                std::size_t first = t;
                 if (cubic) {
                     // Cubic Hermite with the parabolic slopes: C1, exact for parabolas.
+                    first = std::min(t, ck.slope_base[t]);
                     const double u2 = u * u, u3 = u2 * u;
-                    coef[t] += 2 * u3 - 3 * u2 + 1;
-                    coef[t + 1] += -2 * u3 + 3 * u2;
+                    coef[t - first] += 2 * u3 - 3 * u2 + 1;
+                    coef[t + 1 - first] += -2 * u3 + 3 * u2;
                     const double m0 = h * (u3 - 2 * u2 + u), m1 = h * (u3 - u2);
-                    for (int e = 0; e < 3; ++e) {
-                        if (ck.slope_base[t] + e < n) coef[ck.slope_base[t] + e] += m0 * ck.slope_coef[t][e];
-                        if (ck.slope_base[t + 1] + e < n) coef[ck.slope_base[t + 1] + e] += m1 * ck.slope_coef[t + 1][e];
+                    for (std::size_t e = 0; e < 3; ++e) {
+                        if (ck.slope_base[t] + e < n) coef[ck.slope_base[t] + e - first] += m0 * ck.slope_coef[t][e];
+                        if (ck.slope_base[t + 1] + e < n) coef[ck.slope_base[t + 1] + e - first] += m1 * ck.slope_coef[t + 1][e];
                     }
                 } else {
-                    coef[t] = 1 - u;
-                    coef[t + 1] = u;
+                    coef[0] = 1 - u;
+                    coef[1] = u;
                 }
                 Term term{k, 0, 0, 0, 0, 0};
-                for (std::size_t s = 0; s < n; ++s) {
-                    if (coef[s] == 0) continue;
-                    term.y += coef[s] * Y[k][s];
-                    term.v_full += coef[s] * coef[s] * ck.s[s] * ck.s[s];
-                    term.v_own += coef[s] * coef[s] * ck.own_var[s];
-                    if (ck.tied[s]) term.tied += coef[s];
+                for (std::size_t e = 0; e < 6 && first + e < n; ++e) {
+                    const double c = coef[e];
+                    if (c == 0) continue;
+                    const std::size_t sidx = first + e;
+                    term.y += c * Y[k][sidx];
+                    term.v_full += c * c * ck.s[sidx] * ck.s[sidx];
+                    term.v_own += c * c * ck.own_var[sidx];
+                    if (ck.tied[sidx]) term.tied += c;
                 }
                 if (!(term.v_full > 0)) continue;
                 term.a = wk / term.v_full;
@@ -785,7 +791,7 @@ void widen_unconstrained(FitResult& fit, const FitSettings& s)
 }
 
 std::vector<ProfileRow> profile_scan(const CollapseProblem& problem, const FitSettings& s, const FitResult& fit, int d,
-                                     int points)
+                                     std::vector<double> values)
 {
     const int dim = s.fit_ec ? 3 : 2;
     const double lower[3] = {s.rho_min, s.nu_min, s.ec_min}, upper[3] = {s.rho_max, s.nu_max, s.ec_max};
@@ -794,17 +800,18 @@ std::vector<ProfileRow> profile_scan(const CollapseProblem& problem, const FitSe
                          (upper[2] - lower[2]) / std::max(s.grid_ec, 1)};
     const Profiler profiler(problem, s, d, h);
     const std::vector<double> x0 = to_vector(fit.p, s.fit_ec);
+    std::sort(values.begin(), values.end());
+    const int points = static_cast<int>(values.size());
     std::vector<ProfileRow> rows(points);
-    // From the grid value nearest the optimum outwards on each side, every minimisation
+    // From the value nearest the optimum outwards on each side, every minimisation
     // starting from its neighbour's optimum (following the valley).
-    const double span = upper[d] - lower[d];
-    const int centre = std::clamp(static_cast<int>(std::lround((x0[d] - lower[d]) / span * (points - 1))), 0, points - 1);
+    const int centre = static_cast<int>(std::lower_bound(values.begin(), values.end(), x0[d]) - values.begin());
     for (int dir : {-1, 1}) {
         std::vector<double> free;
         for (int k = 0; k < dim; ++k)
             if (k != d) free.push_back(x0[k]);
-        for (int i = dir < 0 ? centre : centre + 1; i >= 0 && i < points; i += dir) {
-            const double v = points > 1 ? lower[d] + span * i / (points - 1) : x0[d];
+        for (int i = dir < 0 ? centre - 1 : centre; i >= 0 && i < points; i += dir) {
+            const double v = values[i];
             std::vector<double> tried = free;
             const double S = profiler.at(v, tried);
             ProfileRow& r = rows[i];
@@ -818,28 +825,6 @@ std::vector<ProfileRow> profile_scan(const CollapseProblem& problem, const FitSe
         }
     }
     return rows;
-}
-
-std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::vector<Curve>& excluded,
-                                             const CollapseParams& p, const CollapseOptions& options)
-{
-    std::vector<CollapsedPoint> out;
-    auto add = [&](const Curve& c, bool in_fit) {
-        const double delta = (p.ec - c.eps1) / p.ec;
-        if (!(delta > 0)) return;
-        const bool curve_used = in_fit && delta >= options.min_delta;
-        for (const auto& pt : c.points) {
-            const double x = pt.L * std::pow(delta, p.nu), f = std::pow(pt.L, p.rho);
-            const bool used = curve_used && x >= options.x_min && x <= options.x_max;
-            out.push_back({c.eps1, delta, x, pt.y * f, pt.yerr * f, used});
-        }
-    };
-    for (const auto& c : fitted.curves) add(c, true);
-    for (const auto& c : excluded) add(c, false);
-    std::stable_sort(out.begin(), out.end(), [](const CollapsedPoint& a, const CollapsedPoint& b) {
-        return a.eps1 != b.eps1 ? a.eps1 < b.eps1 : a.x < b.x;
-    });
-    return out;
 }
 
 } // namespace gran::scaling

@@ -159,11 +159,11 @@ struct ProfileRow {
     CollapseParams p; ///< where the minimum is
     bool ok = false;  ///< some values of the others pass the safeguard
 };
-/// The profile of parameter d (0 rho, 1 nu, 2 ec) on `points` values evenly spread over
-/// the search box, walked outwards from the optimum (each minimisation starting from the
-/// neighbour's optimum, and from the best points of a coarse grid of the others).
+/// The profile of parameter d (0 rho, 1 nu, 2 ec) at the given values (sorted here),
+/// walked outwards from the optimum (each minimisation starting from the neighbour's
+/// optimum, and from the best points of a coarse grid of the others).
 std::vector<ProfileRow> profile_scan(const CollapseProblem& problem, const FitSettings& settings, const FitResult& fit,
-                                     int d, int points);
+                                     int d, std::vector<double> values);
 
 /// The default ec range when fitting it: (largest eps1, 2 * largest eps1], or the
 /// bounds given in settings. Throws Failure when ec cannot lie above the data.

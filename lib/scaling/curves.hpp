@@ -67,7 +67,7 @@ namespace gran::scaling {
 /// The steps that turn the curves of a long table into the curves of a fit, applied
 /// alike to the data and to every bootstrap replicate.
 struct Preparation {
-    bool normalize = true;           ///< divide each curve by its mesh-scale value
+    bool normalize = false;          ///< divide each curve by its mesh-scale value (gran-collapse --normalize mesh)
     std::vector<double> exclude;     ///< eps1 values left out
     double max_eps = 1e300;          ///< curves above are left out
     double l_min = 0;                ///< points with L < l_min are left out, after the normalisation

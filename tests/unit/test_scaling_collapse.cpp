@@ -52,9 +52,13 @@ SyntheticFamily family(double rho, double nu, double ec, std::function<double(do
 TEST_CASE("the quality of two small curves matches a hand computation", "[scaling][collapse]")
 {
     // With rho = 0 and nu = 0, X = ln L and Y = ln y. Curve A: X = 0, 1, 2, Y = 0;
-    // curve B: X = 0.5, 1.5, Y = 0.1, 0.3; every dY = 0.1. Three points are bracketed:
-    // A at X = 1 against B's line (Y_fit 0.2, variance 0.005): 0.04 / 0.015;
-    // B at X = 0.5 and 1.5 against A's line (0, variance 0.005): 0.01 / 0.015 and 0.09 / 0.015.
+    // curve B: X = 0.5, 1.5, Y = 0.1, 0.3; every dY = 0.1. Three points lie inside the
+    // other curve's range (the cubic interpolants are the straight lines here: B has two
+    // points, A is constant):
+    // A at X = 1 against B's line (Y_fit 0.2, variance 0.005): 0.04 / 0.015, with the taper
+    // weight s(0.5) s(0.5) = 0.25 (B's one interval on either side);
+    // B at X = 0.5 and 1.5 against A's line (0, variance 0.005): 0.01 / 0.015 and
+    // 0.09 / 0.015, each with the weight s(0.5) s(1.5) = 0.5. S = sum W r^2 / var / sum W.
     CurveSet set;
     Curve a{0.01, {}}, b{0.02, {}};
     for (double X : {0.0, 1.0, 2.0}) a.points.push_back({std::exp(X), 1.0, 0.1});
@@ -66,7 +70,8 @@ TEST_CASE("the quality of two small curves matches a hand computation", "[scalin
     REQUIRE(q.ok);
     CHECK(q.npoints == 3);
     CHECK(q.admitted == 5);
-    CHECK(q.S == Approx((0.04 + 0.01 + 0.09) / 0.015 / 3).epsilon(1e-12));
+    CHECK(q.weight == Approx(1.25).epsilon(1e-12));
+    CHECK(q.S == Approx((0.25 * 0.04 + 0.5 * 0.01 + 0.5 * 0.09) / 0.015 / 1.25).epsilon(1e-12));
 }
 
 TEST_CASE("the quality vanishes at the planted exponents when the master curve is straight in log-log",
@@ -84,12 +89,11 @@ TEST_CASE("the quality vanishes at the planted exponents when the master curve i
     CHECK(problem.quality({0.5, 1.6, 0.05}).S > 1);
 }
 
-TEST_CASE("the quadratic local fit is exact for a master curve that is a parabola in log-log",
+TEST_CASE("the cubic interpolant is exact for a master curve that is a parabola in log-log",
           "[scaling][collapse]")
 {
-    // ln H = 0.3 (ln x)^2: HH's straight line leaves an interpolation error, the parabola
-    // through the bracketing points of two or more curves none (what remains comes from
-    // the points that only one other curve brackets, where the line is kept).
+    // ln H = 0.3 (ln x)^2: HH's straight lines leave an interpolation error, the cubic
+    // Hermite with the three-point parabolas' slopes none (round-off).
     auto f = family(0.5, 1.5, 0.05, [](double x) { return std::exp(0.3 * std::log(x) * std::log(x)); });
     CurveSet set = make_family(f);
     CollapseOptions line, quad;
@@ -100,7 +104,7 @@ TEST_CASE("the quadratic local fit is exact for a master curve that is a parabol
     REQUIRE(qq.ok);
     INFO("line " << ql.S << ", quadratic " << qq.S);
     CHECK(ql.S > 1);
-    CHECK(qq.S < ql.S / 10);
+    CHECK(qq.S < 1e-12);
     CHECK(qq.npoints == ql.npoints);
 }
 
@@ -310,6 +314,7 @@ TEST_CASE("l_min leaves out the small scales after dividing by the mesh value", 
                 {4, 0.5, 0.05, 0, false, 4}, {8, 0.25, 0.025, 0, false, 5}};
     set.curves.push_back(c);
     Preparation how;
+    how.normalize = true;
     how.l_min = 2;
     const Prepared prep = prepare_curves(set, how);
     REQUIRE(prep.fit.curves.size() == 1);
