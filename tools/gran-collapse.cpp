@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -224,21 +225,23 @@ int main(int argc, char** argv)
         if (strict && (!fit.unconstrained.empty() || !bounded.empty()))
             throw gran::Failure("not determined by the data: " + fit.unconstrained + (fit.unconstrained.empty() || bounded.empty() ? "" : " ") +
                                 bounded + " (the collapse quality does not rise by two sigma before the edge of the search box)");
-        // Both outputs are complete before either is renamed into place.
+        // The profiles are computed before any output is written; all outputs are complete
+        // before any is renamed into place.
+        std::ostringstream profiles;
+        if (!profile.empty()) write_profiles(profiles, problem, settings, fit);
         gran::io::Output out(output);
         sc::write_collapse_report(out.stream(), fit, fit_ec, meta);
-        std::optional<gran::io::Output> c;
+        std::optional<gran::io::Output> c, pr;
         if (!collapsed.empty()) {
             c.emplace(collapsed);
             sc::write_collapsed(c->stream(), sc::collapsed_points(prep.fit, prep.excluded, fit.p, options));
-            c->commit();
         }
-        std::optional<gran::io::Output> pr;
         if (!profile.empty()) {
             pr.emplace(profile);
-            write_profiles(pr->stream(), problem, settings, fit);
-            pr->commit();
+            pr->stream() << profiles.str();
         }
+        if (c) c->commit();
+        if (pr) pr->commit();
         out.commit();
     });
 }

@@ -827,6 +827,28 @@ std::vector<ProfileRow> profile_scan(const CollapseProblem& problem, const FitSe
     return rows;
 }
 
+std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::vector<Curve>& excluded,
+                                             const CollapseParams& p, const CollapseOptions& options)
+{
+    std::vector<CollapsedPoint> out;
+    auto add = [&](const Curve& c, bool in_fit) {
+        const double delta = (p.ec - c.eps1) / p.ec;
+        if (!(delta > 0)) return;
+        const bool curve_used = in_fit && delta >= options.min_delta;
+        for (const auto& pt : c.points) {
+            const double x = pt.L * std::pow(delta, p.nu), f = std::pow(pt.L, p.rho);
+            const bool used = curve_used && x >= options.x_min && x <= options.x_max;
+            out.push_back({c.eps1, delta, x, pt.y * f, pt.yerr * f, used});
+        }
+    };
+    for (const auto& c : fitted.curves) add(c, true);
+    for (const auto& c : excluded) add(c, false);
+    std::stable_sort(out.begin(), out.end(), [](const CollapsedPoint& a, const CollapsedPoint& b) {
+        return a.eps1 != b.eps1 ? a.eps1 < b.eps1 : a.x < b.x;
+    });
+    return out;
+}
+
 } // namespace gran::scaling
 
 #include "io/numbers.hpp"
