@@ -65,9 +65,12 @@ TEST_CASE("the quality of two small curves matches a hand computation", "[scalin
     b.points.push_back({std::exp(0.5), std::exp(0.1), 0.1 * std::exp(0.1)});
     b.points.push_back({std::exp(1.5), std::exp(0.3), 0.1 * std::exp(0.3)});
     set.curves = {a, b};
-    CollapseProblem problem(set, {});
+    CollapseOptions o;
+    o.min_overlap = 0.2; // the compared weight is 1.25 of the 5 admitted points
+    CollapseProblem problem(set, o);
     Quality q = problem.quality({0, 0, 1});
     REQUIRE(q.ok);
+    CHECK_FALSE(CollapseProblem(set, {}).quality({0, 0, 1}).ok); // below the default half
     CHECK(q.npoints == 3);
     CHECK(q.admitted == 5);
     CHECK(q.weight == Approx(1.25).epsilon(1e-12));
