@@ -53,8 +53,8 @@ TEST_CASE("the quality of two small curves matches a hand computation", "[scalin
 {
     // With rho = 0 and nu = 0, X = ln L and Y = ln y. Curve A: X = 0, 1, 2, Y = 0;
     // curve B: X = 0.5, 1.5, Y = 0.1, 0.3; every dY = 0.1. Three points lie inside the
-    // other curve's range (the cubic interpolants are the straight lines here: B has two
-    // points, A is constant):
+    // other curve's range (straight-line interpolants; the cubic would give the same values
+    // but other variances on A):
     // A at X = 1 against B's line (Y_fit 0.2, variance 0.005): 0.04 / 0.015, with the taper
     // weight s(0.5) s(0.5) = 0.25 (B's one interval on either side);
     // B at X = 0.5 and 1.5 against A's line (0, variance 0.005): 0.01 / 0.015 and
@@ -67,6 +67,7 @@ TEST_CASE("the quality of two small curves matches a hand computation", "[scalin
     set.curves = {a, b};
     CollapseOptions o;
     o.min_overlap = 0.2; // the compared weight is 1.25 of the 5 admitted points
+    o.interpolant = Interpolant::line;
     CollapseProblem problem(set, o);
     Quality q = problem.quality({0, 0, 1});
     REQUIRE(q.ok);
