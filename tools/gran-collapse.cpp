@@ -169,7 +169,7 @@ int main(int argc, char** argv)
         if (method == "bayes") sc::judge_fit(fit, fit_ec ? 3 : 2);
         // The verdict first: a rejected collapse gets no bootstrap (its spread would be that of
         // minima of a quality that does not describe the data).
-        meta.emplace_back("verdict", std::string(fit.rejected ? "rejected" : "accepted") + " quality_per_dof " +
+        meta.emplace_back("verdict", std::string(fit.dof > 0 ? fit.rejected ? "rejected" : "accepted" : "none") + " quality_per_dof " +
                                          gran::cli::format_number(fit.quality_per_dof) + " level " +
                                          gran::cli::format_number(fit.reject_level));
         if (bootstrap > 0 && fit.rejected) {

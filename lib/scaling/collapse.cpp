@@ -750,10 +750,16 @@ void judge_fit(FitResult& fit, int parameters)
     // independent terms, of which the fit used `parameters`.
     const double chi2 = fit.q.weight * fit.q.S / curvature_calibration;
     fit.dof = fit.q.weight / curvature_calibration - parameters;
-    fit.quality_per_dof = fit.dof > 0 ? chi2 / fit.dof : INFINITY;
-    fit.reject_level = fit.dof > 0 ? 1 + reject_sigmas * std::sqrt(2 / fit.dof) : 0;
+    if (!(fit.dof > 0)) { // as many parameters as comparisons: nothing to judge by (verdict "none")
+        fit.dof = fit.quality_per_dof = fit.reject_level = 0;
+        fit.rejected = false;
+        fit.birge = 1;
+        return;
+    }
+    fit.quality_per_dof = chi2 / fit.dof;
+    fit.reject_level = 1 + reject_sigmas * std::sqrt(2 / fit.dof);
     fit.rejected = !(fit.quality_per_dof <= fit.reject_level);
-    fit.birge = std::sqrt(std::max(1.0, std::isfinite(fit.quality_per_dof) ? fit.quality_per_dof : 1.0));
+    fit.birge = std::sqrt(std::max(1.0, fit.quality_per_dof));
 }
 
 void widen_unconstrained(FitResult& fit, const FitSettings& s)

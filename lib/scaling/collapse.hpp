@@ -150,7 +150,9 @@ struct FitResult {
 /// collapse is rejected when chi2 / dof > 1 + 3 sqrt(2 / dof), three standard deviations
 /// of a chi2 per degree of freedom above its mean (about 1 in 700 for a good collapse if
 /// it were Gaussian). birge = sqrt(max(1, chi2 / dof)) scales the errors of a fit that
-/// is not rejected but describes the data less well than their error bars.
+/// is not rejected but describes the data less well than their error bars. With dof <= 0
+/// there is nothing to judge by: dof = quality_per_dof = 0, not rejected, birge 1 (the
+/// tool's verdict "none").
 void judge_fit(FitResult& fit, int parameters);
 
 /// One point of a profile: S minimised over the other parameters at value.
