@@ -52,21 +52,30 @@ SyntheticFamily family(double rho, double nu, double ec, std::function<double(do
 TEST_CASE("the quality of two small curves matches a hand computation", "[scaling][collapse]")
 {
     // With rho = 0 and nu = 0, X = ln L and Y = ln y. Curve A: X = 0, 1, 2, Y = 0;
-    // curve B: X = 0.5, 1.5, Y = 0.1, 0.3; every dY = 0.1. Three points are bracketed:
-    // A at X = 1 against B's line (Y_fit 0.2, variance 0.005): 0.04 / 0.015;
-    // B at X = 0.5 and 1.5 against A's line (0, variance 0.005): 0.01 / 0.015 and 0.09 / 0.015.
+    // curve B: X = 0.5, 1.5, Y = 0.1, 0.3; every dY = 0.1. Three points lie inside the
+    // other curve's range (straight-line interpolants; the cubic would give the same values
+    // but other variances on A):
+    // A at X = 1 against B's line (Y_fit 0.2, variance 0.005): 0.04 / 0.015, with the taper
+    // weight s(0.5) s(0.5) = 0.25 (B's one interval on either side);
+    // B at X = 0.5 and 1.5 against A's line (0, variance 0.005): 0.01 / 0.015 and
+    // 0.09 / 0.015, each with the weight s(0.5) s(1.5) = 0.5. S = sum W r^2 / var / sum W.
     CurveSet set;
     Curve a{0.01, {}}, b{0.02, {}};
     for (double X : {0.0, 1.0, 2.0}) a.points.push_back({std::exp(X), 1.0, 0.1});
     b.points.push_back({std::exp(0.5), std::exp(0.1), 0.1 * std::exp(0.1)});
     b.points.push_back({std::exp(1.5), std::exp(0.3), 0.1 * std::exp(0.3)});
     set.curves = {a, b};
-    CollapseProblem problem(set, {});
+    CollapseOptions o;
+    o.min_overlap = 0.2; // the compared weight is 1.25 of the 5 admitted points
+    o.interpolant = Interpolant::line;
+    CollapseProblem problem(set, o);
     Quality q = problem.quality({0, 0, 1});
     REQUIRE(q.ok);
+    CHECK_FALSE(CollapseProblem(set, {}).quality({0, 0, 1}).ok); // below the default half
     CHECK(q.npoints == 3);
     CHECK(q.admitted == 5);
-    CHECK(q.S == Approx((0.04 + 0.01 + 0.09) / 0.015 / 3).epsilon(1e-12));
+    CHECK(q.weight == Approx(1.25).epsilon(1e-12));
+    CHECK(q.S == Approx((0.25 * 0.04 + 0.5 * 0.01 + 0.5 * 0.09) / 0.015 / 1.25).epsilon(1e-12));
 }
 
 TEST_CASE("the quality vanishes at the planted exponents when the master curve is straight in log-log",
@@ -84,23 +93,22 @@ TEST_CASE("the quality vanishes at the planted exponents when the master curve i
     CHECK(problem.quality({0.5, 1.6, 0.05}).S > 1);
 }
 
-TEST_CASE("the quadratic local fit is exact for a master curve that is a parabola in log-log",
+TEST_CASE("the cubic interpolant is exact for a master curve that is a parabola in log-log",
           "[scaling][collapse]")
 {
-    // ln H = 0.3 (ln x)^2: HH's straight line leaves an interpolation error, the parabola
-    // through the bracketing points of two or more curves none (what remains comes from
-    // the points that only one other curve brackets, where the line is kept).
+    // ln H = 0.3 (ln x)^2: HH's straight lines leave an interpolation error, the cubic
+    // Hermite with the three-point parabolas' slopes none (round-off).
     auto f = family(0.5, 1.5, 0.05, [](double x) { return std::exp(0.3 * std::log(x) * std::log(x)); });
     CurveSet set = make_family(f);
     CollapseOptions line, quad;
-    quad.quadratic = true;
+    line.interpolant = Interpolant::line;
     Quality ql = CollapseProblem(set, line).quality({0.5, 1.5, 0.05});
     Quality qq = CollapseProblem(set, quad).quality({0.5, 1.5, 0.05});
     REQUIRE(ql.ok);
     REQUIRE(qq.ok);
     INFO("line " << ql.S << ", quadratic " << qq.S);
     CHECK(ql.S > 1);
-    CHECK(qq.S < ql.S / 10);
+    CHECK(qq.S < 1e-12);
     CHECK(qq.npoints == ql.npoints);
 }
 
@@ -171,7 +179,7 @@ Coverage coverage_study(const Shape& shape, bool fit_ec, int seeds, double rel_e
         gran::Random random(seed);
         CurveSet set = make_family(f, &random);
         CollapseOptions options;
-        options.quadratic = quadratic;
+        options.interpolant = quadratic ? Interpolant::cubic : Interpolant::line;
         CollapseProblem problem(set, options);
         FitSettings s;
         s.fit_ec = fit_ec;
@@ -310,6 +318,7 @@ TEST_CASE("l_min leaves out the small scales after dividing by the mesh value", 
                 {4, 0.5, 0.05, 0, false, 4}, {8, 0.25, 0.025, 0, false, 5}};
     set.curves.push_back(c);
     Preparation how;
+    how.normalize = true;
     how.l_min = 2;
     const Prepared prep = prepare_curves(set, how);
     REQUIRE(prep.fit.curves.size() == 1);
