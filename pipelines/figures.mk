@@ -49,7 +49,7 @@ P_KEYS := P_NSAMP P_N P_SEED0 P_BIG_N P_BIG_SEED P_PREP_METHOD P_D_MAX P_KN_LEVE
     P_I P_MU P_DAMPING P_INTEGRATOR P_DT P_EPS P_CURVE_EVERY P_CKPT_EVERY P_KEEP_UNTIL P_KEEP_EVERY \
     P_THREADS P_SMOOTH P_DIV_DELTAS P_SHEAR_DELTAS P_SMALL_W P_BIG_W P_FIG7_WINDOWS P_FIG3_EPS P_FIG3_W \
     P_MAP_LEVEL P_BIG_MAP_LEVEL P_RATTLERS P_RATTLER_MIN P_NSHUFFLES P_SHUFFLE_SEED P_BOOT P_BOOT_MIN \
-    P_SAMPLE_DIR P_RUN_DIR P_FIG_UNDER
+    P_SAMPLE_DIR P_RUN_DIR P_FIG_UNDER P_BAND_MIN_W P_ONSET_FRACTION
 P_VARS_BEFORE := $(filter P_%,$(.VARIABLES))
 ifeq ($(wildcard $(STUDY)),)
 ifneq ($(filter fig% figures summary pipe-% sweep fss systematics acc-samples,$(MAKECMDGOALS)),)
@@ -118,6 +118,11 @@ P_STAGES := cv peak $(P_DIV_STAGES) $(P_SHEAR_STAGES) $(P_FIG2_STAGES)
 P_STAGE_FILES := $(addprefix $(P_O)/stages/,$(P_STAGES))
 p_fields = $(if $(filter d% cv,$1),div,shear)
 P_DIV_WINS := $(addsuffix -w$(P_SMALL_W),$(P_DIV_STAGES))
+# Divergence stages at D <= 0 (eps_cv itself, the critical stage) have no L Delta^nu:
+# every divergence collapse leaves them out by name (--exclude-eps, their eps1 read when
+# the recipe runs). $(call p_nofit,ESC): ESC is $$ in a rule, $$$$ in a define.
+P_DIV_NOFIT := $(foreach d,$(P_DIV_DELTAS),$(if $(shell awk 'BEGIN { exit !($d <= 0) }' && echo y),d$d))
+p_nofit = $(if $(P_DIV_NOFIT),--exclude-eps $1(cat $(P_DIV_NOFIT:%=$(P_O)/stages/%) | paste -sd, -))
 P_SHEAR_WINS := $(addsuffix -w$(P_SMALL_W),$(P_SHEAR_STAGES))
 P_FIG7_WINS := $(addprefix cs-w,$(P_FIG7_WINDOWS))
 P_FIG2_WINS := $(addsuffix -w$(P_BIG_W),$(P_FIG2_STAGES))
@@ -304,7 +309,7 @@ $(P_O)/shear/long.txt $(P_O)/shear/samples.txt &: $(call p_deps,$(P_SHEAR_MEANS)
 	mv $(P_O)/shear/long.txt.tmp $(P_O)/shear/long.txt
 $(P_O)/div/collapse.txt $(P_O)/div/collapsed.txt &: $(call p_deps,$(P_O)/div/long.txt $(P_O)/stages/cv) | $(call P_T,collapse)
 	$(LAUNCH) $(BIN)/gran-collapse $< --y div --ec $$(cat $(P_O)/stages/cv) -q $(call p_boot,$(P_O)/div/samples.txt) \
-	    --collapsed $(P_O)/div/collapsed.txt -o $(P_O)/div/collapse.txt
+	    $(call p_nofit,$$) --collapsed $(P_O)/div/collapsed.txt -o $(P_O)/div/collapse.txt
 # L* of each shear curve (found = 0 where a curve has no crossover inside its scales)
 # and the saturation: the saturated curves are left out of the shear collapse.
 $(P_O)/shear/crossover.txt $(P_O)/shear/saturation.txt &: $(call p_deps,$(P_O)/shear/long.txt) | $(call P_T,crossover)
@@ -381,7 +386,7 @@ P_SUMMARY_IN := $(P_O)/curves/peaks.txt $(P_O)/div/collapse.txt $(P_O)/shear/col
     $(P_O)/nullratio/$(P_NULL_DIV_WIN).sum $(P_O)/nullratio/$(P_NULL_SHEAR_WIN).sum $(P_RATTLER_FILE)
 $(P_F)/summary.txt: $(call p_deps,$(P_SUMMARY_IN)) pipelines/summary.sh
 	@mkdir -p $(@D)
-	bash pipelines/summary.sh $(P_SUMMARY_IN) > $@.tmp && mv $@.tmp $@
+	{ bash pipelines/summary.sh $(P_SUMMARY_IN) && bash pipelines/summary_observables.sh $(P_OBS_IN); } > $@.tmp && mv $@.tmp $@
 
 # --- fit-choice variants (make systematics) -------------------------------------
 # The same ensemble means refitted with one choice of the collapse changed; every
@@ -394,7 +399,7 @@ define p_fit
 $(P_O)/fits/$1/div.txt: $(call p_deps,$(P_O)/div/long.txt $(P_O)/stages/cv $(P_O)/dmax.txt) | $(call P_T,collapse)
 	@mkdir -p $$(@D)
 	$$(LAUNCH) $(BIN)/gran-collapse $$< --y div --ec $$$$(cat $(P_O)/stages/cv) -q $(call p_boot,$(P_O)/div/samples.txt) \
-	    $(call p_fit_opts,$1) -o $$@
+	    $(call p_nofit,$$$$) $(call p_fit_opts,$1) -o $$@
 $(P_O)/fits/$1/shear.txt: $(call p_deps,$(P_O)/shear/long.txt $(P_O)/shear/saturation.txt $(P_O)/dmax.txt) | $(call P_T,collapse)
 	@mkdir -p $$(@D)
 	$$(LAUNCH) $(BIN)/gran-collapse $$< --y shear --fit-ec $(call p_boot,$(P_O)/shear/samples.txt) \
@@ -427,3 +432,8 @@ pipe-cost: | $(call P_T,prepare biaxial)
 	    $(if $(P_BIG_N),'prep $(P_BIG_N) $(call p_todo,$(P_SAMPLE_DIR)/big.gran)' 'run $(P_BIG_N) $(call p_todo,$(P_RUN)/big/curve.txt)' \
 	    'window $(P_BIG_N) $(call p_todo,$(addprefix $(P_O)/win/,$(addsuffix .tri,$(call p_big,$(P_SUMMARY_WINS)))))') | \
 	    bash pipelines/cost.sh $(P_NAME) $(BIN) '$(strip $(P_PREP_OPTS))' '$(strip $(P_DEM))' '$(P_D_MAX)' $(P_EPS) $(P_COST_WSTRAIN)
+
+# Issue 26's observables (the critical stage's slope, the null's and the fluctuation's
+# collapses, xi, the plateau, the band crossover): pipelines/observables.mk.
+P_FIGURES_READ := 1
+include pipelines/observables.mk

@@ -153,5 +153,37 @@ fig-null) # DIV_STAGES SHEAR_STAGES W
     done
     gp fig-null.gp "ndiv=$(echo $div_stages | wc -w); nshear=$(echo $shear_stages | wc -w); w=12; h=9"
     ;;
+fig-fluct) # DIV_WINS: raw (both fields) and fluctuation means per divergence window
+    wins=$1 stages=""
+    for w in $wins; do
+        e=$(col "$out/mean/cgall/$w.txt" eps1 | head -1)
+        stages="$stages $e"
+        for k in raw:cgall fluct:fcg; do
+            { echo "# level W L div div_err shear shear_err n eps1"
+              col "$out/mean/${k#*:}/$w.txt" level W L div div_err shear shear_err n eps1; } > "$dat/${k%%:*}-$e.txt"
+        done
+    done
+    gp fig-fluct.gp "dir='$dat'; stages='$(words $stages)'; dmax=$(dmax); w=12; h=5"
+    ;;
+fig-corr) # DIV_STAGES: C(r) and xi per divergence stage (out/corr/)
+    stages=""
+    for s in $1; do
+        e=$(stage "$s")
+        stages="$stages $e"
+        { echo "# r C C_err lags n eps1"; col "$out/corr/$s.txt" r C C_err lags n eps1; } > "$dat/corr-$e.txt"
+    done
+    { echo "# xi xi_err found bin cell level n n_xi eps1 delta"
+      col "$out/corr/xi.txt" xi xi_err found bin cell level n n_xi eps1 delta; } > "$dat/xi.txt"
+    gp fig-corr.gp "dir='$dat'; stages='$(words $stages)'; w=12; h=5"
+    ;;
+fig-plateau) # the raw divergence means' crossovers (out/div/crossover.txt) and the means
+    { echo "# eps1 Lstar Lstar_err rho rho_err found saturated Lonset Lonset_err onset_found plateau plateau_err"
+      col "$out/div/crossover.txt" eps1 Lstar Lstar_err rho rho_err found saturated Lonset Lonset_err onset_found plateau plateau_err
+    } > "$dat/crossover.txt"
+    { echo "# level W L div div_err shear shear_err n eps1"   # a divergence mean has no shear: NaN
+      col "$out/div/long.txt" level W L div div_err n eps1 | awk '{ print $1, $2, $3, $4, $5, "NaN", "NaN", $6, $7 }'
+    } > "$dat/long.txt"
+    gp fig-plateau.gp "dir='$dat'; ec=$(stage cv); w=12; h=5"
+    ;;
 *) echo "plot.sh: unknown figure '$fig'" >&2; exit 2 ;;
 esac

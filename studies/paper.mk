@@ -35,7 +35,7 @@ P_THREADS := 1            # threads per DEM job (make -j runs jobs side by side)
 
 # --- stages and windows -----------------------------------------------------------
 P_SMOOTH := 1e-3          # half width (eps1) of the running mean that finds the maxima
-P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05      # divergence stages eps1 = eps_cv (1 - D)
+P_DIV_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0    # divergence stages eps1 = eps_cv (1 - D); 0: eps_cv itself (the critical stage)
 P_SHEAR_DELTAS := 0.9 0.8 0.6 0.4 0.3 0.2 0.1 0.05 0  # shear stages eps1 = eps_peak (1 - D)
 P_SMALL_W := 5e-6         # the small strain window (every stage)
 P_BIG_W := 2.4e-3         # the large window (fig2's three windows, the band at eps_cs)
@@ -55,6 +55,8 @@ P_NSHUFFLES := 8          # shuffles per window of the null test (gran-cg --shuf
 P_SHUFFLE_SEED := 77      # their seed
 P_BOOT := 200             # bootstrap replicates over samples (eps_cv, eps_peak, exponents)
 P_BOOT_MIN := 5           # used from this many samples on (below: the curvature rule)
+P_BAND_MIN_W := 5e-5       # band_crossover_over_Dmax: the crossovers of the P_FIG7_WINDOWS curves from this window on (empty: not measured)
+P_ONSET_FRACTION :=       # gran-crossover --onset-fraction, the plateau onset's band (empty: the tool's, 0.1)
 
 # --- where things go --------------------------------------------------------------
 P_SAMPLE_DIR :=           # prepared samples, under OUT_ROOT (empty: NAME/samples)

@@ -77,7 +77,7 @@ start=$(date +%s)
 "${mk[@]}" -j2 figures > "$tmp/log" 2>&1 || { tail -20 "$tmp/log" >&2; bad "make figures failed"; exit 1; }
 ok "make figures SCALE=tiny in $(($(date +%s) - start)) s"
 missing=""
-for f in fig1 fig2 fig3 fig4 fig5 fig6 fig7 fig-null; do
+for f in fig1 fig2 fig3 fig4 fig5 fig6 fig7 fig-null fig-fluct fig-corr fig-plateau; do
     for e in png pdf; do [ -s "$tmp/fig/$f.$e" ] || missing="$missing $f.$e"; done
 done
 [ -z "$missing" ] && ok "every figure in PNG and PDF" || bad "missing:$missing"
@@ -90,6 +90,30 @@ for k in band_maps band_resolution_over_Dmax null_div_max_ratio null_div_onset_L
     grep -q "^$k " "$tmp/fig/summary.txt" || bad "summary: no key $k"
 done
 awk '!/^#/ && NF != 4 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are 'key value err kind'" || bad "summary rows"
+# Issue 26's rows (pipelines/summary_observables.sh): every key present, its kind one of
+# DESIGN section 8's (or gran-collapse's curvature/profile without a bootstrap), a 'none'
+# kind with no value (or an exact one, error 0: the fitted range), a bound with no error; the critical stage's range inside the cell.
+okinds=" bootstrap fit scatter curvature profile rejected lower-bound upper-bound none "
+for k in rho_v_critical rho_v_critical_Lmin_over_Dmax rho_v_critical_Lmax_over_Dmax rho_nu_v null_rho_v null_nu_v \
+    fluct_rho_v fluct_nu_v fluct_rho_v_critical xi_cv_over_Dmax band_crossover_over_Dmax band_onset_over_Dmax; do
+    r=$(awk -v k="$k" '$1 == k { print $2, $3, $4 }' "$tmp/fig/summary.txt")
+    set -- $r
+    if [ $# != 3 ]; then bad "summary: no key $k"
+    elif [[ "$okinds" != *" $3 "* ]]; then bad "summary: $k has kind '$3'"
+    elif [ "$3" = none ] && [ "$1" != none ] && [ "$2" != 0 ]; then bad "summary: $k kind none with value $1 +- $2"
+    elif [ "${3%-bound}" != "$3" ] && [ "$2" != none ]; then bad "summary: $k is a bound with an error $2"
+    elif [ "$1" != none ] && ! awk -v v="$1" 'BEGIN { exit !(v + 0 == v && v > 0) }'; then bad "summary: $k value '$1'"
+    else ok "summary: $k $1 $2 $3"; fi
+done
+# The critical stage is Delta = 0 (tiny's P_DIV_DELTAS ends with 0): its slope is fitted
+# at eps_cv, and no divergence collapse (raw, reshuffled, fluctuation) takes its curve.
+[ "$(awk '$1 == "#" && $2 == "eps1" { print $3 }' "$tmp/out/obs/slope-critical.txt")" = "$(cat "$tmp/out/stages/cv")" ] &&
+    ok "rho_v_critical is the slope at eps_cv" || bad "rho_v_critical not at eps_cv: $(head -3 "$tmp/out/obs/slope-critical.txt" | paste -sd' ')"
+for c in div divnull fluct; do
+    nc=$(awk '$1 == "ncurves" { print $2 }' "$tmp/out/$c/collapse.txt")
+    [ "$nc" = 3 ] && ! awk '!/^#/ && $2 <= 0 { f = 1 } END { exit !f }' "$tmp/out/$c/collapsed.txt" &&
+        ok "$c collapse: 3 curves, the Delta = 0 one left out" || bad "$c collapse: $nc curves (expected the 3 with Delta > 0)"
+done
 grep -qx '# key value err kind' "$tmp/fig/summary.txt" && ok "summary header names the kind column" || bad "summary header"
 
 # The numbers against the golden files (relative tolerance: fits are iterative).
@@ -126,8 +150,8 @@ mk2=(make --no-print-directory -C "$root" BIN="$bin" SCALE=tiny PIPE_OUT="$tmp/o
 "${mk2[@]}" -n fig4 > "$tmp/plan4" 2>&1
 nw=$(grep -c "window.sh" "$tmp/plan4" || true)
 other=$(grep "window.sh" "$tmp/plan4" | { grep -v -e "/stages/d" -e "/stages/cv " || true; } | wc -l)
-[ "$nw" = 7 ] && [ "$other" = 0 ] && ! grep -q -e "fit-ec" -e "fig3" "$tmp/plan4" &&
-    ok "make fig4 plans 7 windows (2 samples x 3 stages + the eps_cv map), nothing else" ||
+[ "$nw" = 9 ] && [ "$other" = 0 ] && ! grep -q -e "fit-ec" -e "fig3" "$tmp/plan4" &&
+    ok "make fig4 plans 9 windows (2 samples x 4 stages + the eps_cv map), nothing else" ||
     bad "make fig4 plans $nw windows, $other of them not divergence"
 rm "$tmp/out/win/s02/d0.5-w5e-6.tri"
 "${mk[@]}" figures > "$tmp/log2" 2>&1
@@ -152,13 +176,13 @@ consistent() { # consistent OUT FIG: prints the mismatches
     awk 'FNR == 1 { k++ } k == 1 && !/^#/ { v[$1] = $2; next }
         { n = split($0, a, ";"); for (i = 1; i <= n; i++) { split(a[i], kv, "="); gsub(/ /, "", kv[1]); g[FILENAME, kv[1]] = kv[2] } }
         END {
-            split("fig1 ecv eps_cv|fig1 epeak eps_peak|fig7 ecs eps_cs|fig6 ec eps_cs|fig5 ec eps_cv|fig4 ecv eps_cv", c, "|")
+            split("fig1 ecv eps_cv|fig1 epeak eps_peak|fig7 ecs eps_cs|fig6 ec eps_cs|fig5 ec eps_cv|fig4 ecv eps_cv|fig-plateau ec eps_cv", c, "|")
             for (j in c) { split(c[j], w, " "); file = dir "/" w[1] "/vars.gp"
                 if (!((file, w[2]) in g)) { print w[1] ": no " w[2]; continue }
                 x = g[file, w[2]] + 0; y = v[w[3]] + 0
                 if (x != y && (x - y) ^ 2 > (1e-5 * y) ^ 2) print w[1] " " w[2] " " x " but summary " w[3] " " y }
         }' dir="$o/plot" "$f/summary.txt" "$o"/plot/fig1/vars.gp "$o"/plot/fig4/vars.gp "$o"/plot/fig5/vars.gp \
-        "$o"/plot/fig6/vars.gp "$o"/plot/fig7/vars.gp
+        "$o"/plot/fig6/vars.gp "$o"/plot/fig7/vars.gp "$o"/plot/fig-plateau/vars.gp
 }
 m=$(consistent "$tmp/out" "$tmp/fig")
 [ -z "$m" ] && ok "fig1, fig4-fig7 state the summary's eps_cv, eps_peak, eps_cs" || bad "figures and summary disagree: $m"

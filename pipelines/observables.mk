@@ -1,0 +1,128 @@
+# Issue 26's observables, as generic rules over the study keys (read by
+# pipelines/figures.mk, which includes this file at its end; the Makefile's wildcard
+# include of pipelines/*.mk reads it before or after that and skips it then).
+#
+#   the critical stage   the divergence stage of the smallest D of P_DIV_DELTAS (D = 0,
+#                        eps_cv itself, in the shipped studies): rho_v there as a power
+#                        law over the full range of L (gran-slope, bootstrap over samples)
+#   the null's collapse  the reshuffled means collapsed exactly as the measured ones
+#   the fluctuation      gran-cg --subtract-mean per divergence window (fcg/), means, the
+#                        collapse with the raw divergence collapse's options, fig-fluct
+#   the correlation      gran-corr over each divergence stage's triangle tables, xi per
+#                        stage (corr/), fig-corr
+#   the plateau          gran-crossover over the raw divergence means (div/crossover.txt),
+#                        fig-plateau
+#   the band crossover   gran-crossover of each window-size curve at eps_cs from
+#                        P_BAND_MIN_W on (band/), both definitions of the crossover
+#   the summary rows     pipelines/summary_observables.sh (docs/figures.md lists the keys)
+ifdef P_FIGURES_READ
+ifndef P_OBSERVABLES_READ
+P_OBSERVABLES_READ := 1
+
+# The critical stage: the divergence stage nearest eps_cv (also the null test's).
+P_CRIT_D := $(firstword $(sort $(P_DIV_DELTAS)))
+P_CRIT_WIN := d$(P_CRIT_D)-w$(P_SMALL_W)
+p_onset = $(if $(P_ONSET_FRACTION),--onset-fraction $(P_ONSET_FRACTION))
+
+# --- per window: the fluctuation field and the raw field with both fields ----------
+# fcg/: gran-cg --subtract-mean (the gradient minus its area-weighted mean; no level 0),
+# cgall/: the raw field with both fields (fig-fluct draws div and shear side by side;
+# cg/ of a divergence window holds div only).
+define p_fwindow
+$(P_O)/fcg/$1/$2.txt: $(call p_deps,$(P_O)/win/$1/$2.tri) | $(call P_T,cg)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-cg --levels $(call p_levels,$1) --subtract-mean $$< -o $$@
+$(P_O)/cgall/$1/$2.txt: $(call p_deps,$(P_O)/win/$1/$2.tri) | $(call P_T,cg)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-cg --levels $(call p_levels,$1) $$< -o $$@
+endef
+$(foreach s,$(P_SAMPLES),$(foreach w,$(P_DIV_WINS),$(eval $(call p_fwindow,$s,$w))))
+$(foreach k,fcg cgall,$(foreach w,$(P_DIV_WINS),$(eval $(call p_mean,$k,$w,$(P_SAMPLES)))))
+P_FLUCT_MEANS := $(call p_means,fcg,$(P_DIV_WINS))
+P_CGALL_MEANS := $(call p_means,cgall,$(P_DIV_WINS))
+P_NULL_DIV_MEANS := $(call p_means,null,$(P_DIV_WINS))
+
+# --- rho_v at the critical stage: the slope over the full range of L ---------------
+$(P_O)/obs/slope-critical.txt: $(call p_deps,$(P_O)/mean/cg/$(P_CRIT_WIN).txt $(P_O)/mean/cg/$(P_CRIT_WIN).samples) | $(call P_T,slope)
+	@mkdir -p $(@D)
+	$(BIN)/gran-slope --y div $< $(call p_boot,$(P_O)/mean/cg/$(P_CRIT_WIN).samples) -q -o $@
+$(P_O)/obs/fluct-slope-critical.txt: $(call p_deps,$(P_O)/mean/fcg/$(P_CRIT_WIN).txt $(P_O)/mean/fcg/$(P_CRIT_WIN).samples) | $(call P_T,slope)
+	@mkdir -p $(@D)
+	$(BIN)/gran-slope --y div $< $(call p_boot,$(P_O)/mean/fcg/$(P_CRIT_WIN).samples) -q -o $@
+
+# --- collapses beside the divergence one, with its options -------------------------
+# $(call p_divlike,DIR,MEANS): DIR/long.txt, DIR/samples.txt and DIR/collapse.txt,
+# DIR/collapsed.txt exactly as div/ (--y div --ec eps_cv, the same bootstrap, the
+# stages at D <= 0 left out by name: gran-collapse refuses a curve at eps1 >= ec; the
+# pipeline test checks ncurves).
+define p_divlike
+$(P_O)/$1/long.txt $(P_O)/$1/samples.txt &: $(call p_deps,$2)
+	@mkdir -p $$(@D)
+	cat $$(P_IN) > $(P_O)/$1/long.txt.tmp && cat $$(P_IN:.txt=.samples) > $(P_O)/$1/samples.txt
+	mv $(P_O)/$1/long.txt.tmp $(P_O)/$1/long.txt
+$(P_O)/$1/collapse.txt $(P_O)/$1/collapsed.txt &: $(call p_deps,$(P_O)/$1/long.txt $(P_O)/stages/cv) | $(call P_T,collapse)
+	$$(LAUNCH) $(BIN)/gran-collapse $$< --y div --ec $$$$(cat $(P_O)/stages/cv) -q $(call p_boot,$(P_O)/$1/samples.txt) \
+	    $(call p_nofit,$$$$) --collapsed $(P_O)/$1/collapsed.txt -o $(P_O)/$1/collapse.txt
+endef
+$(eval $(call p_divlike,divnull,$(P_NULL_DIV_MEANS)))
+$(eval $(call p_divlike,fluct,$(P_FLUCT_MEANS)))
+
+# --- the plateau against Delta: crossovers of the raw divergence curves -------------
+$(P_O)/div/crossover.txt: $(call p_deps,$(P_O)/div/long.txt) | $(call P_T,crossover)
+	$(BIN)/gran-crossover --y div --allow-none $(p_onset) $< -q -o $@
+
+# --- the correlation length per divergence stage -----------------------------------
+# corr/dD.txt: C(r) over the stage's samples (r in D_max), corr/dD.xi its xi row,
+# tagged with eps1 and Delta; corr/xi.txt the stages joined (Delta decreasing).
+define p_corr
+$(P_O)/corr/$1.txt $(P_O)/corr/$1.xi &: $(call p_deps,$(foreach s,$(P_SAMPLES),$(P_O)/win/$s/$1-w$(P_SMALL_W).tri) $(P_O)/stages/$1 $(P_O)/dmax.txt) | $(call P_T,corr)
+	@mkdir -p $$(@D)
+	$$(LAUNCH) $(BIN)/gran-corr --length-unit $$$$(cat $(P_O)/dmax.txt) --tag eps1=$$$$(cat $(P_O)/stages/$1) --tag delta=$(1:d%=%) \
+	    --summary $(P_O)/corr/$1.xi $(foreach s,$(P_SAMPLES),$(P_O)/win/$s/$1-w$(P_SMALL_W).tri) -q -o $(P_O)/corr/$1.txt
+endef
+$(foreach d,$(P_DIV_STAGES),$(eval $(call p_corr,$d)))
+$(P_O)/corr/xi.txt: $(call p_deps,$(P_DIV_STAGES:%=$(P_O)/corr/%.xi))
+	awk 'NR == FNR || !/^#/' $(P_IN) > $@.tmp && mv $@.tmp $@
+
+# --- the band width the method's way: crossover of the window-size curves -----------
+# Every window of P_FIG7_WINDOWS from P_BAND_MIN_W on, one gran-crossover each (the
+# curves share eps1 = eps_cs, so they are fitted one at a time). An empty P_BAND_MIN_W:
+# no band crossover (its rows none), and the summary needs no fig7 window.
+P_BAND_WINDOWS := $(if $(P_BAND_MIN_W),$(foreach w,$(P_FIG7_WINDOWS),$(if $(shell awk 'BEGIN { exit !($w >= $(P_BAND_MIN_W)) }' && echo y),$w)))
+# What make pipe-cost counts: the summary's windows, these included.
+P_SUMMARY_WINS := $(sort $(P_SUMMARY_WINS) $(foreach s,$(P_FIG7_SAMPLES),$(addprefix $s/cs-w,$(P_BAND_WINDOWS))))
+define p_bandx
+$(P_O)/band/cs-w$1.txt: $(call p_deps,$(P_O)/mean/cg/cs-w$1.txt) | $(call P_T,crossover)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-crossover --y shear --allow-none $(p_onset) $$< -q -o $$@
+endef
+$(foreach w,$(P_BAND_WINDOWS),$(eval $(call p_bandx,$w)))
+P_BANDX := $(P_BAND_WINDOWS:%=$(P_O)/band/cs-w%.txt)
+
+# --- the figures ------------------------------------------------------------------
+P_OBS_FIGS := fig-fluct fig-corr fig-plateau
+.PHONY: $(P_OBS_FIGS)
+$(foreach f,$(P_OBS_FIGS),$(eval $f: $(P_F)/$f.png $(P_F)/$f.pdf))
+figures: $(P_OBS_FIGS)
+$(P_OBS_FIGS): $(P_STAGES_MK)
+
+P_FLUCT_IN := $(P_CGALL_MEANS) $(P_FLUCT_MEANS) $(P_O)/dmax.txt
+$(P_F)/fig-fluct.png $(P_F)/fig-fluct.pdf &: $(call p_deps,$(P_FLUCT_IN)) pipelines/fig-fluct.gp pipelines/common.gp
+	bash $(P_GP) fig-fluct $(P_O) $(P_F) "$(P_DIV_WINS)"
+P_CORR_IN := $(P_DIV_STAGES:%=$(P_O)/corr/%.txt) $(P_O)/corr/xi.txt
+$(P_F)/fig-corr.png $(P_F)/fig-corr.pdf &: $(call p_deps,$(P_CORR_IN)) pipelines/fig-corr.gp pipelines/common.gp
+	bash $(P_GP) fig-corr $(P_O) $(P_F) "$(P_DIV_STAGES)"
+P_PLATEAU_IN := $(P_O)/div/crossover.txt $(P_O)/div/long.txt $(P_O)/stages/cv
+$(P_F)/fig-plateau.png $(P_F)/fig-plateau.pdf &: $(call p_deps,$(P_PLATEAU_IN)) pipelines/fig-plateau.gp pipelines/common.gp
+	bash $(P_GP) fig-plateau $(P_O) $(P_F)
+
+# --- the summary rows (appended to summary.txt by the summary rule) -----------------
+P_OBS_IN := --dmax $(P_O)/dmax.txt --slope $(P_O)/obs/slope-critical.txt --div $(P_O)/div/collapse.txt \
+    --null $(P_O)/divnull/collapse.txt --fluct $(P_O)/fluct/collapse.txt \
+    --fluct-slope $(P_O)/obs/fluct-slope-critical.txt --xi $(P_O)/corr/$(P_CRIT_D:%=d%).xi \
+    $(foreach f,$(P_BANDX),--band $f)
+P_OBS_FILES := $(filter-out --%,$(P_OBS_IN))
+$(P_F)/summary.txt: $(call p_deps,$(P_OBS_FILES)) pipelines/summary_observables.sh
+
+endif
+endif

@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# The summary rows of issue 26's observables, "key value err kind" (DESIGN section 8),
+# lengths in units of D_max; summary.txt is summary.sh's rows followed by these
+# (pipelines/observables.mk makes the inputs, docs/figures.md lists the keys). kind:
+# bootstrap (over whole samples), fit (a fit's own error), scatter (standard error of
+# per-sample estimates), lower-bound / upper-bound (the value is the bound, err none),
+# none (nothing measured: value and err none). A number the data do not bound is never
+# written as a value with an error.
+# usage: summary_observables.sh --dmax F --slope F --div F --null F --fluct F
+#            --fluct-slope F --xi F [--band F]...
+#   --slope, --fluct-slope: gran-slope at the critical stage (raw, fluctuation);
+#   --div, --null, --fluct: gran-collapse of the raw, reshuffled and fluctuation
+#   divergence means; --xi: gran-corr --summary of the critical stage; --band: one
+#   gran-crossover table per window of the window-size study at eps_cs.
+set -euo pipefail
+die() { echo "summary_observables.sh: $*" >&2; exit 1; }
+band=()
+while [ $# -gt 0 ]; do
+    [ $# -ge 2 ] || { echo "summary_observables.sh: $1 needs a file" >&2; exit 2; }
+    case $1 in
+    --dmax) dmax=$2 ;; --slope) slope=$2 ;; --div) div=$2 ;; --null) null=$2 ;;
+    --fluct) fluct=$2 ;; --fluct-slope) fslope=$2 ;; --xi) xi=$2 ;; --band) band+=("$2") ;;
+    *) echo "summary_observables.sh: unknown option $1" >&2; exit 2 ;;
+    esac
+    shift 2
+done
+for v in dmax slope div null fluct fslope xi; do
+    [ -n "${!v:-}" ] || { echo "summary_observables.sh: missing --${v/fslope/fluct-slope}" >&2; exit 2; }
+    [ -r "${!v}" ] || die "${!v}: cannot read"
+done
+d=$(cat "$dmax")
+
+# errkind FILE PARAM: the kind of PARAM's error in a '# errors KIND' table: bootstrap
+# stays, lsq (gran-slope's least squares) is a fit, curvature/profile/scatter stay;
+# 'unbounded' when the table lists PARAM as unconstrained (the data do not bound it).
+errkind() {
+    awk -v p="$2" '$1 == "#" && $2 == "errors" { k = $3 }
+        $1 == "#" && $2 == "unconstrained" { for (i = 3; i <= NF; i++) if ($i == p) u = 1 }
+        END { if (k == "") { print "summary_observables.sh: " FILENAME ": no \"# errors\" line" > "/dev/stderr"; exit 1 }
+              print u ? "unbounded" : (k == "lsq" ? "fit" : k) }' "$1"
+}
+# get FILE PARAM COL: column COL (2 value, 3 err) of PARAM's '# param value err' row.
+get() {
+    awk -v p="$2" -v c="$3" '$1 == p { print $c; found = 1; exit } END { exit !found }' "$1" ||
+        die "$1: no '$2' row"
+}
+# param KEY FILE PARAM [SCALE]: a fitted parameter (divided by SCALE, default 1). An
+# unconstrained one is written 'none none none' (the search box is not a bound).
+param() {
+    local k
+    k=$(errkind "$2" "$3")
+    if [ "$k" = unbounded ]; then echo "$1 none none none"; return; fi
+    awk -v key="$1" -v v="$(get "$2" "$3" 2)" -v e="$(get "$2" "$3" 3)" -v s="${4:-1}" -v k="$k" \
+        'BEGIN { printf "%s %.6g %.3g %s\n", key, v / s, e / s, k }'
+}
+
+echo "# issue 26's observables (pipelines/summary_observables.sh)"
+# rho_v at the critical stage: the slope over the full range of L, and that range.
+param rho_v_critical "$slope" rho
+awk -v l="$(get "$slope" L_min 2)" -v u="$(get "$slope" L_max 2)" -v d="$d" \
+    'BEGIN { printf "rho_v_critical_Lmin_over_Dmax %.6g 0 none\nrho_v_critical_Lmax_over_Dmax %.6g 0 none\n", l / d, u / d }'
+# rho_v x nu_v of the measured collapse: the product of the two values, its relative
+# error the two relative errors in quadrature (their covariance left out).
+dk=$(errkind "$div" rho) nk=$(errkind "$div" nu)
+if [ "$dk" = unbounded ] || [ "$nk" = unbounded ]; then
+    echo "rho_nu_v none none none"
+else
+    awk -v r="$(get "$div" rho 2)" -v re="$(get "$div" rho 3)" -v n="$(get "$div" nu 2)" -v ne="$(get "$div" nu 3)" \
+        -v k="$dk" 'BEGIN { p = r * n; printf "rho_nu_v %.6g %.3g %s\n", p, sqrt((re * n) ^ 2 + (ne * r) ^ 2), k }'
+fi
+# The null's collapse and the fluctuation's, with the raw divergence collapse's options.
+param null_rho_v "$null" rho
+param null_nu_v "$null" nu
+param fluct_rho_v "$fluct" rho
+param fluct_nu_v "$fluct" nu
+param fluct_rho_v_critical "$fslope" rho
+# xi at the critical stage (gran-corr, lengths already in D_max): found 0 means C stays
+# above 1/e out to half the cell, a lower bound.
+awk '!/^#/ && NF { if ($3 == 1) printf "xi_cv_over_Dmax %.6g %.3g scatter\n", $1, $2
+                   else printf "xi_cv_over_Dmax %.6g none lower-bound\n", $1; found = 1; exit }
+     END { if (!found) { print "summary_observables.sh: " FILENAME ": no xi row" > "/dev/stderr"; exit 1 } }' "$xi"
+# The band crossover: the crossover length of each window-size curve at eps_cs from
+# P_BAND_MIN_W on, both definitions; the error-weighted mean over the windows that have
+# one (error: the weighted mean's, times sqrt(chi2/dof) when the windows disagree); a
+# row per window as well. Onsets: onset_found -1 is an upper bound (inside the plateau
+# band from the first L), 0 no onset inside the scales.
+if [ ${#band[@]} -eq 0 ]; then
+    echo "band_crossover_over_Dmax none none none"
+    echo "band_onset_over_Dmax none none none"
+else
+    for f in "${band[@]}"; do
+        w=$(basename "$f" .txt); w=${w#cs-w}
+        awk -v w="$w" -v d="$d" '/^#/ { n = split(substr($0, 2), h, " "); for (i = 1; i <= n; i++) c[h[i]] = i; next }
+            NF { k = split("Lstar Lstar_err found Lonset Lonset_err onset_found", need, " ")
+                 for (i = 1; i <= k; i++) if (!(need[i] in c)) { print "summary_observables.sh: " FILENAME ": no column " need[i] > "/dev/stderr"; exit 1 }
+                 print w, $c["Lstar"] / d, $c["Lstar_err"] / d, $c["found"], $c["Lonset"] / d, $c["Lonset_err"] / d, $c["onset_found"]; ok = 1; exit }
+            END { if (!ok) { print "summary_observables.sh: " FILENAME ": no crossover row" > "/dev/stderr"; exit 1 } }' "$f"
+    done | awk '
+        function wmean(key, a, i, s, sw, m, chi, e) {
+            if (!nv[a]) return 0
+            for (i = 1; i <= nv[a]; i++) { sw += 1 / E[a, i] ^ 2; s += V[a, i] / E[a, i] ^ 2 }
+            m = s / sw; for (i = 1; i <= nv[a]; i++) chi += ((V[a, i] - m) / E[a, i]) ^ 2
+            e = sqrt(1 / sw); if (nv[a] > 1 && chi / (nv[a] - 1) > 1) e *= sqrt(chi / (nv[a] - 1))
+            printf "%s %.6g %.3g fit\n", key, m, e; return 1
+        }
+        { nw++
+          if ($4 == 1 && $3 > 0) { nv["c"]++; V["c", nv["c"]] = $2; E["c", nv["c"]] = $3 }
+          if ($7 == 1 && $6 > 0) { nv["o"]++; V["o", nv["o"]] = $5; E["o", nv["o"]] = $6 }
+          if ($7 == -1) { nup++; if (up == "" || $5 > up) up = $5 }
+          row[nw] = sprintf("band_crossover_over_Dmax_w%s %s\nband_onset_over_Dmax_w%s %s", $1,
+              $4 == 1 ? sprintf("%.6g %.3g fit", $2, $3) : "none none none", $1,
+              $7 == 1 ? sprintf("%.6g %.3g fit", $5, $6) : ($7 == -1 ? sprintf("%.6g none upper-bound", $5) : "none none none")) }
+        END {
+            if (!wmean("band_crossover_over_Dmax", "c")) print "band_crossover_over_Dmax none none none"
+            if (!wmean("band_onset_over_Dmax", "o")) {
+                if (nup == nw) printf "band_onset_over_Dmax %.6g none upper-bound\n", up
+                else print "band_onset_over_Dmax none none none"
+            }
+            printf "band_windows %d %d count\n", nv["c"] + 0, nw
+            for (i = 1; i <= nw; i++) print row[i]
+        }'
+fi
