@@ -26,8 +26,10 @@ set xrange [0:rmax]
 plot exp(-1) w l dt 3 lc rgb '#555555' title '1/e', 0 w l lc rgb '#aaaaaa' notitle, \
      for [i=1:n] dir.'/corr-'.word(stages, i).'.txt' u 1:2:3 w yerrorlines pt 7 ps 0.4 lc palette frac frac(i) \
          title 'ε_1 = '.word(stages, i)
-# Linear in Δ, so that the critical stage Δ = 0 itself is shown.
-set xrange [-0.05:*]
+# Linear in Δ, so that the critical stage Δ = 0 itself is shown (and the largest Δ
+# clear of the frame).
+stats dir.'/xi.txt' u 10 nooutput
+set xrange [-0.05:STATS_max * 1.08 + 0.02]
 set yrange [0:*]
 set xlabel 'Δ = (ε_{cv} − ε_1) / ε_{cv}'
 set ylabel 'ξ / D_{max}'

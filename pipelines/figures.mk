@@ -121,7 +121,7 @@ P_DIV_WINS := $(addsuffix -w$(P_SMALL_W),$(P_DIV_STAGES))
 # Divergence stages at D <= 0 (eps_cv itself, the critical stage) have no L Delta^nu:
 # every divergence collapse leaves them out by name (--exclude-eps, their eps1 read when
 # the recipe runs). $(call p_nofit,ESC): ESC is $$ in a rule, $$$$ in a define.
-P_DIV_NOFIT := $(foreach d,$(P_DIV_DELTAS),$(if $(shell awk 'BEGIN { exit !($d <= 0) }' && echo y),d$d))
+P_DIV_NOFIT := $(strip $(foreach d,$(P_DIV_DELTAS),$(if $(shell awk 'BEGIN { exit !($d <= 0) }' && echo y),d$d)))
 p_nofit = $(if $(P_DIV_NOFIT),--exclude-eps $1(cat $(P_DIV_NOFIT:%=$(P_O)/stages/%) | paste -sd, -))
 P_SHEAR_WINS := $(addsuffix -w$(P_SMALL_W),$(P_SHEAR_STAGES))
 P_FIG7_WINS := $(addprefix cs-w,$(P_FIG7_WINDOWS))
