@@ -14,6 +14,8 @@
 #                        fig-plateau
 #   the band crossover   gran-crossover of each window-size curve at eps_cs from
 #                        P_BAND_MIN_W on (band/), both definitions of the crossover
+#   successive windows   P_SUCCESSIVE windows in a row per divergence stage from one resume
+#                        (pipelines/windows.sh), gran-mean --windows, their spread
 #   the summary rows     pipelines/summary_observables.sh (docs/figures.md lists the keys)
 ifdef P_FIGURES_READ
 ifndef P_OBSERVABLES_READ
@@ -99,6 +101,46 @@ endef
 $(foreach w,$(P_BAND_WINDOWS),$(eval $(call p_bandx,$w)))
 P_BANDX := $(P_BAND_WINDOWS:%=$(P_O)/band/cs-w%.txt)
 
+# --- successive windows (P_SUCCESSIVE K > 1) -----------------------------------------
+# Per sample and divergence stage, K windows of P_SMALL_W in a row from one resume
+# (pipelines/windows.sh; window 1 is the stage's own window), their divergence tables
+# (succ/), and per stage the mean over samples of each sample's K windows averaged
+# (gran-mean --windows K: errors over samples) with the window-to-window spread
+# (mean/succ/WIN.spread: X_wsd X_wrel X_wlag1 per level). At the critical stage,
+# gran-slope of the window-averaged curve (succ_rho_v_critical).
+P_SUCC_K := $(strip $(P_SUCCESSIVE))
+$(if $(filter-out 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16,$(P_SUCC_K)),$(error $(STUDY): P_SUCCESSIVE must be a whole number of windows from 1 to 16 (got '$(P_SUCCESSIVE)')))
+P_SUCC_ON := $(filter-out 1,$(P_SUCC_K))
+P_SUCC_KS := $(shell seq 1 $(P_SUCC_K))
+define p_succ
+$(foreach k,$(P_SUCC_KS),$(P_O)/succ/$1/$2-k$k.tri) &: $(call p_deps,$(P_O)/stages/$(firstword $(subst -w, ,$2)) $(P_RUN)/$1/curve.txt) $(P_RATTLER_FILE) | $(call P_T,biaxial diff grad)
+	$$(LAUNCH) bash pipelines/windows.sh $(BIN) $(P_SAMPLE_DIR)/$1.gran $(P_RUN)/$1/ckpt $(P_O)/stages/$(firstword $(subst -w, ,$2)) $(P_SMALL_W) $(P_SUCC_K) \
+	    $(P_O)/succ/$1/$2 $(P_THREADS) "$(P_GRAD_OPTS)" $(P_DEM)
+$(foreach k,$(P_SUCC_KS),$(eval $(call p_succ_cg,$1,$2-k$k)))
+endef
+define p_succ_cg
+$(P_O)/succ/$1/$2.txt: $(call p_deps,$(P_O)/succ/$1/$2.tri) | $(call P_T,cg)
+	$(BIN)/gran-cg --fields div --levels $(call p_levels,$1) $$< -o $$@
+endef
+define p_succ_mean
+$(P_O)/mean/succ/$1.txt $(P_O)/mean/succ/$1.samples $(P_O)/mean/succ/$1.spread &: $(call p_deps,$(foreach s,$(P_SAMPLES),$(foreach k,$(P_SUCC_KS),$(P_O)/succ/$s/$1-k$k.txt)) $(P_O)/stages/$(firstword $(subst -w, ,$1))) | $(call P_T,mean)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-mean $(foreach s,$(P_SAMPLES),$(foreach k,$(P_SUCC_KS),$(P_O)/succ/$s/$1-k$k.txt)) --windows $(P_SUCC_K) \
+	    --window-spread $(P_O)/mean/succ/$1.spread --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$1))) \
+	    --per-sample $(P_O)/mean/succ/$1.samples -o $(P_O)/mean/succ/$1.txt
+endef
+ifneq ($(P_SUCC_ON),)
+$(foreach s,$(P_SAMPLES),$(foreach w,$(P_DIV_WINS),$(eval $(call p_succ,$s,$w))))
+$(foreach w,$(P_DIV_WINS),$(eval $(call p_succ_mean,$w)))
+$(P_O)/obs/succ-slope-critical.txt: $(call p_deps,$(P_O)/mean/succ/$(P_CRIT_WIN).txt $(P_O)/mean/succ/$(P_CRIT_WIN).samples) | $(call P_T,slope)
+	@mkdir -p $(@D)
+	$(BIN)/gran-slope --y div $< $(call p_boot,$(P_O)/mean/succ/$(P_CRIT_WIN).samples) -q -o $@
+P_SUCC_SUMMARY := --succ $(P_O)/obs/succ-slope-critical.txt --succ-spread $(P_O)/mean/succ/$(P_CRIT_WIN).spread
+.PHONY: pipe-successive
+pipe-successive: $(P_DIV_WINS:%=$(P_O)/mean/succ/%.spread)
+figures summary: $(P_DIV_WINS:%=$(P_O)/mean/succ/%.spread)
+endif
+
 # --- the figures ------------------------------------------------------------------
 P_OBS_FIGS := fig-fluct fig-corr fig-plateau
 .PHONY: $(P_OBS_FIGS)
@@ -120,7 +162,7 @@ $(P_F)/fig-plateau.png $(P_F)/fig-plateau.pdf &: $(call p_deps,$(P_PLATEAU_IN)) 
 P_OBS_IN := --dmax $(P_O)/dmax.txt --slope $(P_O)/obs/slope-critical.txt --div $(P_O)/div/collapse.txt \
     --null $(P_O)/divnull/collapse.txt --fluct $(P_O)/fluct/collapse.txt \
     --fluct-slope $(P_O)/obs/fluct-slope-critical.txt --xi $(P_O)/corr/$(P_CRIT_D:%=d%).xi \
-    $(foreach f,$(P_BANDX),--band $f)
+    $(foreach f,$(P_BANDX),--band $f) $(P_SUCC_SUMMARY)
 P_OBS_FILES := $(filter-out --%,$(P_OBS_IN))
 $(P_F)/summary.txt: $(call p_deps,$(P_OBS_FILES)) pipelines/summary_observables.sh
 

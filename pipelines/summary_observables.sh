@@ -7,11 +7,13 @@
 # none (nothing measured: value and err none). A number the data do not bound is never
 # written as a value with an error.
 # usage: summary_observables.sh --dmax F --slope F --div F --null F --fluct F
-#            --fluct-slope F --xi F [--band F]...
+#            --fluct-slope F --xi F [--band F]... [--succ F --succ-spread F]
 #   --slope, --fluct-slope: gran-slope at the critical stage (raw, fluctuation);
 #   --div, --null, --fluct: gran-collapse of the raw, reshuffled and fluctuation
 #   divergence means; --xi: gran-corr --summary of the critical stage; --band: one
-#   gran-crossover table per window of the window-size study at eps_cs.
+#   gran-crossover table per window of the window-size study at eps_cs; --succ:
+#   gran-slope of the critical stage's successive windows averaged per sample, and
+#   --succ-spread their gran-mean --window-spread table (the number of windows).
 set -euo pipefail
 die() { echo "summary_observables.sh: $*" >&2; exit 1; }
 band=()
@@ -20,6 +22,7 @@ while [ $# -gt 0 ]; do
     case $1 in
     --dmax) dmax=$2 ;; --slope) slope=$2 ;; --div) div=$2 ;; --null) null=$2 ;;
     --fluct) fluct=$2 ;; --fluct-slope) fslope=$2 ;; --xi) xi=$2 ;; --band) band+=("$2") ;;
+    --succ) succ=$2 ;; --succ-spread) spread=$2 ;;
     *) echo "summary_observables.sh: unknown option $1" >&2; exit 2 ;;
     esac
     shift 2
@@ -119,4 +122,16 @@ else
             printf "band_windows %d %d count\n", nv["c"] + 0, nw
             for (i = 1; i <= nw; i++) print row[i]
         }'
+fi
+# Successive windows: the critical stage's slope on the window-averaged samples.
+if [ -n "${succ:-}" ]; then
+    [ -n "${spread:-}" ] || { echo "summary_observables.sh: --succ needs --succ-spread" >&2; exit 2; }
+    param succ_rho_v_critical "$succ" rho
+    awk '/^#/ { n = split(substr($0, 2), h, " "); for (i = 1; i <= n; i++) c[h[i]] = i; next }
+        NF { if (!("windows" in c)) { print "summary_observables.sh: " FILENAME ": no windows column" > "/dev/stderr"; exit 1 }
+             printf "succ_windows %d %d count\n", $c["windows"], $c["samples"]; ok = 1; exit }
+        END { if (!ok) exit 1 }' "$spread" || die "$spread: no spread row"
+else
+    echo "succ_rho_v_critical none none none"
+    echo "succ_windows 1 0 count"
 fi

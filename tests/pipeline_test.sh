@@ -95,7 +95,8 @@ awk '!/^#/ && NF != 4 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are
 # kind with no value (or an exact one, error 0: the fitted range), a bound with no error; the critical stage's range inside the cell.
 okinds=" bootstrap fit scatter curvature profile rejected lower-bound upper-bound none "
 for k in rho_v_critical rho_v_critical_Lmin_over_Dmax rho_v_critical_Lmax_over_Dmax rho_nu_v null_rho_v null_nu_v \
-    fluct_rho_v fluct_nu_v fluct_rho_v_critical xi_cv_over_Dmax band_crossover_over_Dmax band_onset_over_Dmax; do
+    fluct_rho_v fluct_nu_v fluct_rho_v_critical xi_cv_over_Dmax band_crossover_over_Dmax band_onset_over_Dmax \
+    succ_rho_v_critical; do
     r=$(awk -v k="$k" '$1 == k { print $2, $3, $4 }' "$tmp/fig/summary.txt")
     set -- $r
     if [ $# != 3 ]; then bad "summary: no key $k"
@@ -105,6 +106,16 @@ for k in rho_v_critical rho_v_critical_Lmin_over_Dmax rho_v_critical_Lmax_over_D
     elif [ "$1" != none ] && ! awk -v v="$1" 'BEGIN { exit !(v + 0 == v && v > 0) }'; then bad "summary: $k value '$1'"
     else ok "summary: $k $1 $2 $3"; fi
 done
+# Successive windows (tiny: P_SUCCESSIVE 2, from one resume): window 1 is the stage's
+# own window byte for byte, window 2 starts where window 1 ends (its '# cell' is window
+# 1's '# cell2'), and the spread table says 2 windows of 2 samples.
+sc=$tmp/out/succ/s01
+if cmp -s "$sc/d0.5-w5e-6-k1.tri" "$tmp/out/win/s01/d0.5-w5e-6.tri" &&
+    [ "$(awk '$2 == "cell" { print $3, $4; exit }' "$sc/d0.5-w5e-6-k2.tri")" = "$(awk '$2 == "cell2" { print $3, $4; exit }' "$sc/d0.5-w5e-6-k1.tri")" ] &&
+    awk '!/^#/ && NF { ok = ($7 == 2 && $8 == 2) } END { exit !ok }' "$tmp/out/mean/succ/d0-w5e-6.spread" &&
+    grep -q "^succ_windows 2 2 count" "$tmp/fig/summary.txt"; then
+    ok "successive windows: the first is the stage's window, the second follows it, spread over 2 windows"
+else bad "successive windows: $(ls "$sc" 2>&1 | head -3 | paste -sd' ')"; fi
 # The critical stage is Delta = 0 (tiny's P_DIV_DELTAS ends with 0): its slope is fitted
 # at eps_cv, and no divergence collapse (raw, reshuffled, fluctuation) takes its curve.
 [ "$(awk '$1 == "#" && $2 == "eps1" { print $3 }' "$tmp/out/obs/slope-critical.txt")" = "$(cat "$tmp/out/stages/cv")" ] &&
