@@ -429,6 +429,7 @@ pipe-cost: | $(call P_T,prepare biaxial)
 	+@printf '%s\n' 'prep $(P_N) $(call p_todo,$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran))' \
 	    'run $(P_N) $(call p_todo,$(P_CURVES))' \
 	    'window $(P_N) $(call p_todo,$(addprefix $(P_O)/win/,$(addsuffix .tri,$(call p_small,$(P_SUMMARY_WINS)))))' \
+	    $(if $(P_SUCC_TRI1),'window $(P_N) $(call p_todo,$(P_SUCC_TRI1))') \
 	    $(if $(P_BIG_N),'prep $(P_BIG_N) $(call p_todo,$(P_SAMPLE_DIR)/big.gran)' 'run $(P_BIG_N) $(call p_todo,$(P_RUN)/big/curve.txt)' \
 	    'window $(P_BIG_N) $(call p_todo,$(addprefix $(P_O)/win/,$(addsuffix .tri,$(call p_big,$(P_SUMMARY_WINS)))))') | \
 	    bash pipelines/cost.sh $(P_NAME) $(BIN) '$(strip $(P_PREP_OPTS))' '$(strip $(P_DEM))' '$(P_D_MAX)' $(P_EPS) $(P_COST_WSTRAIN)

@@ -135,6 +135,9 @@ $(foreach w,$(P_DIV_WINS),$(eval $(call p_succ_mean,$w)))
 $(P_O)/obs/succ-slope-critical.txt: $(call p_deps,$(P_O)/mean/succ/$(P_CRIT_WIN).txt $(P_O)/mean/succ/$(P_CRIT_WIN).samples) | $(call P_T,slope)
 	@mkdir -p $(@D)
 	$(BIN)/gran-slope --y div $< $(call p_boot,$(P_O)/mean/succ/$(P_CRIT_WIN).samples) -q -o $@
+# make pipe-cost counts each resume as one window (the K - 1 further windows of
+# P_SMALL_W each left out: under 10 % at the paper scale's checkpoint spacing).
+P_SUCC_TRI1 := $(foreach s,$(P_SAMPLES),$(P_DIV_WINS:%=$(P_O)/succ/$s/%-k1.tri))
 P_SUCC_SUMMARY := --succ $(P_O)/obs/succ-slope-critical.txt --succ-spread $(P_O)/mean/succ/$(P_CRIT_WIN).spread
 .PHONY: pipe-successive
 pipe-successive: $(P_DIV_WINS:%=$(P_O)/mean/succ/%.spread)
