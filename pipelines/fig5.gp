@@ -7,7 +7,7 @@ set palette @magma
 set cbrange [0:1.25]
 unset colorbox
 set format x '10^{%L}'
-set key bottom right title sprintf("ρ_v = %.3g ± %.2g,  ν_v = %.3g ± %.2g\nε_c = ε_{cv} = %.4g\n%s", rho, rhoe, nu, nue, ec, errs) font ',9'
+set key bottom right title sprintf("%s\nε_c = ε_{cv} = %.4g\n%s", fit, ec, errs) font ',9'
 set xlabel 'L Δ^{ν_v}'
 set ylabel '⟨|δε_v|⟩ L^{ρ_v}'
 set title 'collapse of the divergence curves' font ',10'

@@ -28,7 +28,7 @@ set format x '10^{%L}'
 # the fit's numbers bottom right, both clear of the data; the curves left out of the
 # fit are drawn grey without a key entry (panel (a) names them).
 set key top left font ',8'
-set label 1 sprintf("ρ_s = %.3g ± %.2g\nν_s = %.3g ± %.2g\nε_{cs} = %.4g ± %.2g\n%s", rho, rhoe, nu, nue, ec, ece, errs) \
+set label 1 sprintf("%s\n%s", fit, errs) \
     at graph 0.97, graph 0.26 right font ',8'
 plot for [i=0:nc-1] dir.'/collapsed.dat' index i u 3:($6 > 0.5 ? $4 : NaN):5 w yerrorlines pt 7 ps 0.6 lc palette frac (nc > 1 ? 0.85*i/(nc-1.0) : 0) \
      title (word(du, i + 1) eq '1' ? sprintf('Δ = %.2g', real(word(dl, i + 1))) : ''), \
@@ -43,7 +43,7 @@ set size ratio -1
 set autoscale
 set xlabel 'x'
 set ylabel 'y'
-set title sprintf('(c) shear map at ε_{cs} = %.4g', ec) font ',10'
+set title sprintf('(c) shear map at ε_1 = %.4g (the fit'."'".'s ε_{cs})', ec) font ',10'
 set cbrange [0:cbmax]
 set colorbox
 set cblabel 'δγ'

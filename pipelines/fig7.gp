@@ -9,6 +9,6 @@ unset colorbox
 set key bottom right
 set xlabel 'L / D_{max}'
 set ylabel '⟨δγ⟩(L) / ⟨δγ⟩_{mesh}'
-set title sprintf('shear at ε_{cs} = %.4g for several strain windows', ecs) font ',10'
+set title sprintf("shear at ε_1 = %.4g for several strain windows (the shear fit: %s)", ecs, csnote) font ',10'
 plot for [i=0:nb-1] dir.'/norm.dat' index i u 1:2:3 w yerrorlines pt 7 ps 0.6 lc palette frac (nb > 1 ? 0.85*i/(nb-1.0) : 0) \
      title sprintf('δε_w = %s', word(windows, i + 1))

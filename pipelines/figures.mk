@@ -384,7 +384,7 @@ $(P_F)/fig-null.png $(P_F)/fig-null.pdf &: $(call p_deps,$(P_NULL_IN)) pipelines
 P_SUMMARY_IN := $(P_O)/curves/peaks.txt $(P_O)/div/collapse.txt $(P_O)/shear/collapse.txt \
     $(P_O)/shear/saturation.txt $(P_O)/band.txt $(P_O)/dmax.txt \
     $(P_O)/nullratio/$(P_NULL_DIV_WIN).sum $(P_O)/nullratio/$(P_NULL_SHEAR_WIN).sum $(P_RATTLER_FILE)
-$(P_F)/summary.txt: $(call p_deps,$(P_SUMMARY_IN)) pipelines/summary.sh
+$(P_F)/summary.txt: $(call p_deps,$(P_SUMMARY_IN)) pipelines/summary.sh pipelines/summary_lib.sh
 	@mkdir -p $(@D)
 	{ bash pipelines/summary.sh $(P_SUMMARY_IN) && bash pipelines/summary_observables.sh $(P_OBS_IN); } > $@.tmp && mv $@.tmp $@
 
@@ -404,7 +404,7 @@ $(P_O)/fits/$1/shear.txt: $(call p_deps,$(P_O)/shear/long.txt $(P_O)/shear/satur
 	@mkdir -p $$(@D)
 	$$(LAUNCH) $(BIN)/gran-collapse $$< --y shear --fit-ec $(call p_boot,$(P_O)/shear/samples.txt) \
 	    --max-eps $$$$(awk '$$$$1 == "max_eps" { print $$$$2 }' $(P_O)/shear/saturation.txt) $(call p_fit_opts,$1) -q -o $$@
-$(P_O)/fits/$1/summary.txt: $(call p_deps,$(P_O)/fits/$1/div.txt $(P_O)/fits/$1/shear.txt $(P_SUMMARY_IN)) pipelines/summary.sh
+$(P_O)/fits/$1/summary.txt: $(call p_deps,$(P_O)/fits/$1/div.txt $(P_O)/fits/$1/shear.txt $(P_SUMMARY_IN)) pipelines/summary.sh pipelines/summary_lib.sh
 	bash pipelines/summary.sh $(P_O)/curves/peaks.txt $(P_O)/fits/$1/div.txt $(P_O)/fits/$1/shear.txt \
 	    $(wordlist 4,99,$(P_SUMMARY_IN)) > $$@.tmp && mv $$@.tmp $$@
 endef

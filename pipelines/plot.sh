@@ -47,6 +47,26 @@ errnote() {
               if (u != "") t = t "\\nundetermined:" u # a second line (gnuplot double-quoted string)
               print "errors: " t }' "$1"
 }
+# fitlabel TABLE PARAM SYMBOL: one line for a figure's key saying what the data give
+# for PARAM of a gran-collapse table, as summary.txt does: "SYMBOL = v ± e"; a two-sigma
+# bound "SYMBOL > b (2σ)" / "< b"; "SYMBOL: not bounded by the data"; for a rejected fit
+# the optimum without an error, "SYMBOL = v (best of a rejected fit)".
+fitlabel() {
+    awk -v p="$2" -v sym="$3" '$1 == "#" && $2 == "verdict" && $3 == "rejected" { rej = 1 }
+        $1 == "#" && $2 == "bound" && $3 == p { b = $4; bv = $5 }
+        $1 == "#" && $2 == "unconstrained" { for (i = 3; i <= NF; i++) if ($i == p) b = "none" }
+        !/^#/ && $1 == p { v = $2; e = $3 }
+        END { if (rej) printf "%s = %.3g (best of a rejected fit)", sym, v
+              else if (b == "lower") printf "%s > %.3g (2σ)", sym, bv
+              else if (b == "upper") printf "%s < %.3g (2σ)", sym, bv
+              else if (b == "none") printf "%s: not bounded by the data", sym
+              else printf "%s = %.3g ± %.2g", sym, v, e }' "$1"
+}
+# verdict TABLE: the collapse's goodness of fit for a figure's key.
+verdict() {
+    awk '$1 == "#" && $2 == "verdict" { printf "collapse %s: χ²/dof = %.3g (rejected above %.3g)", $3, $5, $7; f = 1 }
+        END { if (!f) printf "no goodness-of-fit verdict" }' "$1"
+}
 stage() { cat "$out/stages/$1"; }
 dmax() { cat "$out/dmax.txt"; }
 words() { echo "$*" | tr ' ' '\n' | awk 'NF' | paste -sd' '; }
@@ -111,7 +131,8 @@ fig5) # KIND (div)
     gete() { awk -v p="$1" '$1 == p { print $3 }' "$out/$kind/collapse.txt"; }
     dl=$(awk 'BEGIN { RS = "" } { print $2 }' "$dat/collapsed.dat" | paste -sd' ')
     du=$(awk 'BEGIN { RS = "" } { print $6 }' "$dat/collapsed.dat" | paste -sd' ')
-    gp fig5.gp "kind='$kind'; dl='$dl'; du='$du'; rho=$(get rho); rhoe=$(gete rho); nu=$(get nu); nue=$(gete nu); ec=$(get ec); ece=$(gete ec); errs=\"$(errnote "$out/$kind/collapse.txt")\""
+    c=$out/$kind/collapse.txt
+    gp fig5.gp "kind='$kind'; dl='$dl'; du='$du'; ec=$(get ec); fit=\"$(fitlabel "$c" rho ρ_v),  $(fitlabel "$c" nu ν_v)\\n$(verdict "$c")\"; errs=\"$(errnote "$c")\""
     ;;
 fig6) # LEVEL SHEAR_DELTAS MEAN... COLLAPSE COLLAPSED SATURATION MAP DMAX
     level=$1 deltas=$2; shift 2
@@ -127,13 +148,14 @@ fig6) # LEVEL SHEAR_DELTAS MEAN... COLLAPSE COLLAPSED SATURATION MAP DMAX
     eps=""; for m in "${means[@]}"; do eps="$eps $(col "$m" eps1 | head -1)"; done
     dl=$(awk 'BEGIN { RS = "" } { print $2 }' "$dat/collapsed.dat" | paste -sd' ')
     du=$(awk 'BEGIN { RS = "" } { print $6 }' "$dat/collapsed.dat" | paste -sd' ')
-    gp fig6.gp "dl='$dl'; du='$du'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; rho=$(get rho 2); rhoe=$(get rho 3); nu=$(get nu 2); nue=$(get nu 3); ec=$(get ec 2); ece=$(get ec 3); errs=\"$(errnote "$out/shear/collapse.txt")\"; cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=4.6"
+    c=$out/shear/collapse.txt
+    gp fig6.gp "dl='$dl'; du='$du'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; ec=$(get ec 2); fit=\"$(fitlabel "$c" rho ρ_s)\\n$(fitlabel "$c" nu ν_s)\\n$(fitlabel "$c" ec ε_{cs})\\n$(verdict "$c")\"; errs=\"$(errnote "$c")\"; cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=4.6"
     ;;
 fig7) # WINDOWS MEAN... DMAX
     windows=$1; shift
     args=("$@"); n=${#args[@]}
     awk -v y=shear -v lunit="$(dmax)" -f "$here/norm.awk" "${args[@]:0:n-1}" > "$dat/norm.dat"
-    gp fig7.gp "windows='$(words $windows)'; ecs=$(stage cs)"
+    gp fig7.gp "windows='$(words $windows)'; ecs=$(stage cs); csnote=\"$(fitlabel "$out/shear/collapse.txt" ec ε_{cs})\""
     ;;
 fig-null) # DIV_STAGES SHEAR_STAGES W
     div_stages=$1 shear_stages=$2 win=$3

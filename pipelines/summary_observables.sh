@@ -33,29 +33,9 @@ for v in dmax slope div null fluct fslope xi; do
 done
 d=$(cat "$dmax")
 
-# errkind FILE PARAM: the kind of PARAM's error in a '# errors KIND' table: bootstrap
-# stays, lsq (gran-slope's least squares) is a fit, curvature/profile/scatter stay;
-# 'unbounded' when the table lists PARAM as unconstrained (the data do not bound it).
-errkind() {
-    awk -v p="$2" '$1 == "#" && $2 == "errors" { k = $3 }
-        $1 == "#" && $2 == "unconstrained" { for (i = 3; i <= NF; i++) if ($i == p) u = 1 }
-        END { if (k == "") { print "summary_observables.sh: " FILENAME ": no \"# errors\" line" > "/dev/stderr"; exit 1 }
-              print u ? "unbounded" : (k == "lsq" ? "fit" : k) }' "$1"
-}
-# get FILE PARAM COL: column COL (2 value, 3 err) of PARAM's '# param value err' row.
-get() {
-    awk -v p="$2" -v c="$3" '$1 == p { print $c; found = 1; exit } END { exit !found }' "$1" ||
-        die "$1: no '$2' row"
-}
-# param KEY FILE PARAM [SCALE]: a fitted parameter (divided by SCALE, default 1). An
-# unconstrained one is written 'none none none' (the search box is not a bound).
-param() {
-    local k
-    k=$(errkind "$2" "$3")
-    if [ "$k" = unbounded ]; then echo "$1 none none none"; return; fi
-    awk -v key="$1" -v v="$(get "$2" "$3" 2)" -v e="$(get "$2" "$3" 3)" -v s="${4:-1}" -v k="$k" \
-        'BEGIN { printf "%s %.6g %.3g %s\n", key, v / s, e / s, k }'
-}
+SUMMARY_TOOL=summary_observables.sh
+. "$(dirname "$0")/summary_lib.sh"   # kind, row (as summary.sh)
+param() { row "$@"; }
 
 echo "# issue 26's observables (pipelines/summary_observables.sh)"
 # rho_v at the critical stage: the slope over the full range of L, and that range.
@@ -64,13 +44,12 @@ awk -v l="$(get "$slope" L_min 2)" -v u="$(get "$slope" L_max 2)" -v d="$d" \
     'BEGIN { printf "rho_v_critical_Lmin_over_Dmax %.6g 0 none\nrho_v_critical_Lmax_over_Dmax %.6g 0 none\n", l / d, u / d }'
 # rho_v x nu_v of the measured collapse: the product of the two values, its relative
 # error the two relative errors in quadrature (their covariance left out).
-dk=$(errkind "$div" rho) nk=$(errkind "$div" nu)
-if [ "$dk" = unbounded ] || [ "$nk" = unbounded ]; then
-    echo "rho_nu_v none none none"
-else
-    awk -v r="$(get "$div" rho 2)" -v re="$(get "$div" rho 3)" -v n="$(get "$div" nu 2)" -v ne="$(get "$div" nu 3)" \
-        -v k="$dk" 'BEGIN { p = r * n; printf "rho_nu_v %.6g %.3g %s\n", p, sqrt((re * n) ^ 2 + (ne * r) ^ 2), k }'
-fi
+dk=$(kind "$div" rho) nk=$(kind "$div" nu)
+case "$dk $nk" in
+*none*|*bound*) echo "rho_nu_v none none none" ;;   # a bound or nothing: no product
+*) awk -v r="$(get "$div" rho 2)" -v re="$(get "$div" rho 3)" -v n="$(get "$div" nu 2)" -v ne="$(get "$div" nu 3)" \
+        -v k="$dk" 'BEGIN { p = r * n; printf "rho_nu_v %.6g %.3g %s\n", p, sqrt((re * n) ^ 2 + (ne * r) ^ 2), k }' ;;
+esac
 # The null's collapse and the fluctuation's, with the raw divergence collapse's options.
 param null_rho_v "$null" rho
 param null_nu_v "$null" nu
