@@ -190,6 +190,10 @@ endif
 else
 $(foreach f,$(wildcard $(P_STAGES_MK) $(P_CS_MK)),$(eval $(file <$f)))
 endif
+# A stage list that grew (a new Delta in the study) finds no value in the stage
+# makefile read above: remake it (once; the restart then reads the new value).
+P_STAGES_UNKNOWN := $(if $(wildcard $(P_STAGES_MK)),$(strip $(foreach s,$(P_STAGES),$(if $(P_STAGE_$s),,$s))))
+$(P_STAGES_MK): $(if $(P_STAGES_UNKNOWN),pipe-force)
 # A stage file: rewritten when its value (known) differs from the file's; made from
 # the stage makefile when its value is not known yet (that makefile is then its
 # prerequisite).

@@ -36,6 +36,11 @@ d=$(cat "$dmax")
 SUMMARY_TOOL=summary_observables.sh
 . "$(dirname "$0")/summary_lib.sh"   # kind, row (as summary.sh)
 param() { row "$@"; }
+# get FILE PARAM COL: column COL (2 value, 3 err) of PARAM's '# param value err' row.
+get() {
+    awk -v p="$2" -v c="$3" '$1 == p { print $c; found = 1; exit } END { exit !found }' "$1" ||
+        die "$1: no '$2' row"
+}
 
 echo "# issue 26's observables (pipelines/summary_observables.sh)"
 # rho_v at the critical stage: the slope over the full range of L, and that range.

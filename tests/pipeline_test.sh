@@ -183,16 +183,23 @@ cmp -s "$tmp/fig1-first.pdf" "$tmp/fig/fig1.pdf" && ok "a redrawn PDF is byte-id
 # Every figure states the stages of the summary: the values each was drawn with
 # (OUT/plot/FIG/vars.gp) against summary.txt, so that no figure is left from an older fit.
 consistent() { # consistent OUT FIG: prints the mismatches
+    # Each figure against the stage file it names (OUT/stages/cv, peak, cs); each stage
+    # file against summary.txt where the summary holds a value there (a bound's value is
+    # the bound, and a rejected fit's stage is its optimum: the figure is drawn there).
     local o=$1 f=$2
-    awk 'FNR == 1 { k++ } k == 1 && !/^#/ { v[$1] = $2; next }
+    awk 'FNR == 1 { k++ } k == 1 && !/^#/ { v[$1] = $2; kind[$1] = $4; next }
         { n = split($0, a, ";"); for (i = 1; i <= n; i++) { split(a[i], kv, "="); gsub(/ /, "", kv[1]); g[FILENAME, kv[1]] = kv[2] } }
         END {
-            split("fig1 ecv eps_cv|fig1 epeak eps_peak|fig7 ecs eps_cs|fig6 ec eps_cs|fig5 ec eps_cv|fig4 ecv eps_cv|fig-plateau ec eps_cv", c, "|")
+            split("fig1 ecv eps_cv cv|fig1 epeak eps_peak peak|fig7 ecs eps_cs cs|fig6 ec eps_cs cs|fig5 ec eps_cv cv|fig4 ecv eps_cv cv|fig-plateau ec eps_cv cv", c, "|")
             for (j in c) { split(c[j], w, " "); file = dir "/" w[1] "/vars.gp"
                 if (!((file, w[2]) in g)) { print w[1] ": no " w[2]; continue }
-                x = g[file, w[2]] + 0; y = v[w[3]] + 0
-                if (x != y && (x - y) ^ 2 > (1e-5 * y) ^ 2) print w[1] " " w[2] " " x " but summary " w[3] " " y }
-        }' dir="$o/plot" "$f/summary.txt" "$o"/plot/fig1/vars.gp "$o"/plot/fig4/vars.gp "$o"/plot/fig5/vars.gp \
+                sf = stages "/" w[4]; if ((getline st < sf) <= 0) { print "no stage file " sf; continue }; close(sf)
+                x = g[file, w[2]] + 0; y = st + 0
+                if (x != y && (x - y) ^ 2 > (1e-5 * y) ^ 2) print w[1] " " w[2] " " x " but stage " w[4] " " y
+                if (kind[w[3]] ~ /bound|none|rejected/) continue
+                z = v[w[3]] + 0
+                if (z != y && (z - y) ^ 2 > (1e-5 * y) ^ 2) print "stage " w[4] " " y " but summary " w[3] " " z }
+        }' dir="$o/plot" stages="$o/stages" "$f/summary.txt" "$o"/plot/fig1/vars.gp "$o"/plot/fig4/vars.gp "$o"/plot/fig5/vars.gp \
         "$o"/plot/fig6/vars.gp "$o"/plot/fig7/vars.gp "$o"/plot/fig-plateau/vars.gp
 }
 m=$(consistent "$tmp/out" "$tmp/fig")

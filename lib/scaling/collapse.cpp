@@ -546,13 +546,23 @@ ProfileReach profile_interval(const CollapseProblem& problem, const FitSettings&
             if (k != d) free.push_back(x0[k]);
         width[side][0] = width[side][1] = std::abs(edge - x0[d]);
         int reached = 0; // levels crossed so far
+        bool wall = false;  // the overlap safeguard failed before the two-sigma level
         for (int it = 0; it < 60 && reached < 2; ++it) {
             double v = prev + dir * step;
             const bool last = dir > 0 ? v >= edge : v <= edge;
             if (last) v = edge;
             std::vector<double> tried = free;
             const double f = profile(v, tried);
-            if (std::isfinite(f)) free = tried; // continue along the valley
+            if (!std::isfinite(f)) {
+                // No parameters at v make the curves overlap: the edge of what can be
+                // compared, like the box's edge, not a rise of chi2. A minimum against it
+                // is no determination (the safeguard's edge depends on the scales and
+                // stages alone, not on the values), so this side stays open.
+                for (; reached < 2; ++reached) width[side][reached] = std::abs(prev - x0[d]);
+                wall = true;
+                break;
+            }
+            free = tried; // continue along the valley
             for (; reached < 2; ++reached) {
                 const double level = (reached + 1) * (reached + 1) * rise;
                 if (f < level) break;
@@ -563,7 +573,7 @@ ProfileReach profile_interval(const CollapseProblem& problem, const FitSettings&
             prev = v, prev_f = std::max(f, 0.0);
             step *= 1.5;
         }
-        closed[side] = reached == 2;
+        closed[side] = reached == 2 && !wall;
     }
     return {width[0][0], width[1][0], width[0][1], width[1][1], closed[0], closed[1]};
 }
@@ -714,7 +724,16 @@ void curvature_errors(const CollapseProblem& problem, const FitSettings& s, FitR
             x[d] = edge;
             if (std::abs(x0[d] - edge) > tol && chi2(x) < flat) open[side] = true;
         }
-        if ((open[0] || open[1] || pinned) && !profiled[d]) {
+        // The overlap safeguard failing within two errors of the optimum (the others
+        // there): the minimum may lean on the edge of what can be compared; the profile
+        // (the others free) tells.
+        bool near_wall = false;
+        for (double sgn : {-1.0, 1.0}) {
+            std::vector<double> x = x0;
+            x[d] = std::clamp(x0[d] + sgn * 2 * err[d], lower[d], upper[d]);
+            if (!std::isfinite(chi2(x))) near_wall = true;
+        }
+        if ((open[0] || open[1] || pinned || near_wall) && !profiled[d]) {
             // The curvature's two-sigma interval is no evidence near an edge: the profile.
             reach_of[d] = profile_interval(problem, s, x0, d, h, N, S0, scale * curvature_calibration);
             profiled[d] = 1;
