@@ -90,7 +90,9 @@ $(P_O)/corr/xi.txt: $(call p_deps,$(P_DIV_STAGES:%=$(P_O)/corr/%.xi))
 # Every window of P_FIG7_WINDOWS from P_BAND_MIN_W on, one gran-crossover each (the
 # curves share eps1 = eps_cs, so they are fitted one at a time). An empty P_BAND_MIN_W:
 # no band crossover (its rows none), and the summary needs no fig7 window.
-P_BAND_WINDOWS := $(strip $(if $(P_BAND_MIN_W),$(foreach w,$(P_FIG7_WINDOWS),$(if $(shell awk 'BEGIN { exit !($w >= $(P_BAND_MIN_W)) }' && echo y),$w))))
+# A single sample (the paper's 45 000-grain one) has no ensemble error to weight the
+# crossover fit with: the band crossover is then not measured (summary: none).
+P_BAND_WINDOWS := $(strip $(if $(and $(P_BAND_MIN_W),$(filter-out 1,$(words $(P_FIG7_SAMPLES)))),$(foreach w,$(P_FIG7_WINDOWS),$(if $(shell awk 'BEGIN { exit !($w >= $(P_BAND_MIN_W)) }' && echo y),$w))))
 # What make pipe-cost counts: the summary's windows, these included.
 P_SUMMARY_WINS := $(sort $(P_SUMMARY_WINS) $(foreach s,$(P_FIG7_SAMPLES),$(addprefix $s/cs-w,$(P_BAND_WINDOWS))))
 define p_bandx

@@ -56,17 +56,18 @@ wide)
           if (!($2 in kseen)) { kseen[$2] = 1; keys[++nk] = $2 }
           v[$1, $2] = $3; e[$1, $2] = $4; kind[$1, $2] = $5 }
         END {
+            nv_kinds = "^(unconstrained|none|rejected|lower-bound|upper-bound)$"   # not a value with an error
             print "# make systematics: the study (base scale " base ") with one choice changed per row;"
             print "# every summary key with its error (pipelines/summary.sh; fit_* rows refit the baseline"
             print "# means, their other keys are the baseline'"'"'s). The last column names the keys whose"
-            print "# exponent the data do not bound (error: anywhere in the search box)."
+            print "# number that is not a value with an error (not bounded, a bound, a rejected fit)."
             h = "# variant"; for (j = 1; j <= nk; j++) h = h " " keys[j] " " keys[j] "_err"; print h " unconstrained"
             for (i = 1; i <= nv; i++) {
                 s = order[i]; line = s; u = ""
                 for (j = 1; j <= nk; j++) {
                     k = keys[j]
                     line = line " " ((s, k) in v ? v[s, k] " " e[s, k] : "none none")
-                    if (kind[s, k] == "unconstrained") u = u (u == "" ? "" : ",") k
+                    if (kind[s, k] ~ /^(unconstrained|none|rejected|lower-bound|upper-bound)$/) u = u (u == "" ? "" : ",") k
                 }
                 print line " " (u == "" ? "-" : u)
             }
@@ -80,7 +81,7 @@ wide)
                 s = order[i]; line = s
                 for (j = 1; j <= nk; j++) {
                     k = keys[j]
-                    if (kind[s, k] == "unconstrained" || kind[b, k] == "unconstrained") { line = line " u"; continue }
+                    if (kind[s, k] ~ nv_kinds || kind[b, k] ~ nv_kinds) { line = line " u"; continue }
                     if (!((s, k) in v) || !((b, k) in v) || v[s, k] == "none" || v[b, k] == "none") { line = line " none"; continue }
                     se = sqrt(e[s, k] ^ 2 + e[b, k] ^ 2)
                     line = line " " (se > 0 ? sprintf("%.2f", (v[s, k] - v[b, k]) / se) : "none")
@@ -107,7 +108,8 @@ plot)
                     s = name[i]
                     if (!((s, key) in v) || v[s, key] == "none") continue
                     x = fss ? v[s, "cell_over_Dmax"] : (text ? i : s)
-                    err = k[s, key] == "unconstrained" ? -1 : e[s, key]
+                    # a bound, the optimum of a rejected fit, a parameter not bounded: no error bar
+                    err = k[s, key] ~ /^(unconstrained|none|rejected|lower-bound|upper-bound)$/ ? -1 : e[s, key]
                     print x, v[s, key], err, s > f
                 }
                 close(f)

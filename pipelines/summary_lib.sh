@@ -3,7 +3,7 @@
 # with an error (gran-collapse's metadata lines, docs/scaling.md): "# verdict rejected"
 # makes every parameter of that fit "rejected" (value the optimum, err the fit's own, no
 # bootstrap); "# bound NAME lower V" / "upper V" a two-sigma limit, written as
-# "KEY V 0 lower-bound" / "upper-bound"; "# bound NAME none" or "# unconstrained NAME"
+# "KEY V none lower-bound" / "upper-bound" (a two-sigma limit has no error); "# bound NAME none" or "# unconstrained NAME"
 # (bounded on neither side) "KEY none none none"; "# birge B" (errors scaled by the Birge
 # factor B = sqrt(chi2/dof)) appends "+birge" to the kind; gran-slope's "lsq" is a fit.
 # SUMMARY_TOOL names the calling script in messages.
@@ -28,7 +28,7 @@ row() { # row KEY FILE PARAM: value, err and error kind of PARAM's line (the bou
         !/^#/ && $1 == p { v = $2; e = $3; found = 1 }
         END { if (!found) exit 1
               if (kind == "none") printf "%s none none none\n", k
-              else if (kind ~ /-bound$/) printf "%s %.6g 0 %s\n", k, bound, kind
+              else if (kind ~ /-bound$/) printf "%s %.6g none %s\n", k, bound, kind
               else printf "%s %.6g %.3g %s\n", k, v, e, kind }' "$2" ||
         { echo "${SUMMARY_TOOL:-summary}: $2: no '$3' row" >&2; exit 1; }
 }

@@ -12,10 +12,16 @@ labels = 'L*_{sat}/D_{max} ε_{cv} ε_{peak} ε_{cs} ρ_v ν_v ρ_s ν_s'
 do for [i=1:8] {
     f = dir.'/'.word(keys, i).'.dat'
     set ylabel word(labels, i)
-    if (textual) {
-        plot f u 1:($3 < 0 ? NaN : $2):3:xtic(4) w yerrorbars pt 7 ps 0.9 lc rgb '#b2182b', f u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 1.6 lc rgb '#b2182b'
+    # a key no setting measured (all none): an empty panel that says so
+    if (system('test -s '.f.' && echo 1') ne '1') {
+        set label 9 'not measured' at graph 0.5, graph 0.5 center
+        set yrange [0:1]; plot NaN notitle; unset label 9; set autoscale y
     } else {
-        plot f u 1:($3 < 0 ? NaN : $2):3 w yerrorlines pt 7 ps 0.9 lc rgb '#b2182b', f u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 1.6 lc rgb '#b2182b'
+        if (textual) {
+            plot f u 1:($3 < 0 ? NaN : $2):3:xtic(4) w yerrorbars pt 7 ps 0.9 lc rgb '#b2182b', f u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 1.6 lc rgb '#b2182b'
+        } else {
+            plot f u 1:($3 < 0 ? NaN : $2):3 w yerrorlines pt 7 ps 0.9 lc rgb '#b2182b', f u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 1.6 lc rgb '#b2182b'
+        }
     }
 }
 unset multiplot
