@@ -33,7 +33,7 @@ set xrange [-0.05:STATS_max * 1.08 + 0.02]
 set yrange [0:*]
 set xlabel 'Δ = (ε_{cv} − ε_1) / ε_{cv}'
 set ylabel 'ξ / D_{max}'
-set key top right font ',8'
+set key bottom right font ',8'   # below the bin line: the points lie above it
 set title 'correlation length (C = 1/e) against Δ' font ',10'
 plot dir.'/xi.txt' u ($3 == 1 ? $10 : NaN):1:2 w yerrorbars pt 7 ps 0.8 lc rgb '#8c2981' title 'ξ (error over samples)', \
      dir.'/xi.txt' u ($3 == 0 ? $10 : NaN):1 w p pt 8 ps 1.2 lc rgb '#8c2981' title 'lower bound (C > 1/e to L/2)', \

@@ -7,7 +7,11 @@ set palette @magma
 set cbrange [0:1.25]
 unset colorbox
 set format x '10^{%L}'
-set key bottom right title sprintf("%s\nε_c = ε_{cv} = %.4g\n%s", fit, ec, errs) font ',9'
+# The curves' key outside on the right and the fit's numbers under the frame: a
+# rejected collapse's curves run anywhere, so no corner of the frame is safe.
+set key outside right top font ',9'
+set bmargin 8
+set label 1 sprintf("%s\nε_c = ε_{cv} = %.4g\n%s", fit, ec, errs) at screen 0.45, screen 0.11 center font ',9'
 set xlabel 'L Δ^{ν_v}'
 set ylabel '⟨|δε_v|⟩ L^{ρ_v}'
 set title 'collapse of the divergence curves' font ',10'

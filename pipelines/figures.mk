@@ -49,7 +49,7 @@ P_KEYS := P_NSAMP P_N P_SEED0 P_BIG_N P_BIG_SEED P_PREP_METHOD P_D_MAX P_KN_LEVE
     P_I P_MU P_DAMPING P_INTEGRATOR P_DT P_EPS P_CURVE_EVERY P_CKPT_EVERY P_KEEP_UNTIL P_KEEP_EVERY \
     P_THREADS P_SMOOTH P_DIV_DELTAS P_SHEAR_DELTAS P_SMALL_W P_BIG_W P_FIG7_WINDOWS P_FIG3_EPS P_FIG3_W \
     P_MAP_LEVEL P_BIG_MAP_LEVEL P_RATTLERS P_RATTLER_MIN P_NSHUFFLES P_SHUFFLE_SEED P_BOOT P_BOOT_MIN \
-    P_SAMPLE_DIR P_RUN_DIR P_FIG_UNDER P_BAND_MIN_W P_ONSET_FRACTION P_SUCCESSIVE
+    P_SAMPLE_DIR P_RUN_DIR P_FIG_UNDER P_BAND_MIN_W P_BAND_DELTAS P_ONSET_FRACTION P_SUCCESSIVE
 P_VARS_BEFORE := $(filter P_%,$(.VARIABLES))
 ifeq ($(wildcard $(STUDY)),)
 ifneq ($(filter fig% figures summary pipe-% sweep fss systematics acc-samples,$(MAKECMDGOALS)),)
@@ -114,7 +114,10 @@ P_IN = $(filter-out pipe-force,$^)
 P_DIV_STAGES := $(addprefix d,$(P_DIV_DELTAS))
 P_SHEAR_STAGES := $(addprefix s,$(P_SHEAR_DELTAS))
 P_FIG2_STAGES := p0 p1 p2
-P_STAGES := cv peak $(P_DIV_STAGES) $(P_SHEAR_STAGES) $(P_FIG2_STAGES)
+# The band crossover's stages besides eps_cs: eps1 = eps_peak (1 - D) (0.65 eps_peak, where
+# the method looks, at D = 0.35).
+P_BAND_STAGES := $(addprefix b,$(P_BAND_DELTAS))
+P_STAGES := cv peak $(P_DIV_STAGES) $(P_SHEAR_STAGES) $(P_FIG2_STAGES) $(P_BAND_STAGES)
 P_STAGE_FILES := $(addprefix $(P_O)/stages/,$(P_STAGES))
 p_fields = $(if $(filter d% cv,$1),div,shear)
 P_DIV_WINS := $(addsuffix -w$(P_SMALL_W),$(P_DIV_STAGES))
@@ -126,6 +129,12 @@ p_nofit = $(if $(P_DIV_NOFIT),--exclude-eps $1(cat $(P_DIV_NOFIT:%=$(P_O)/stages
 P_SHEAR_WINS := $(addsuffix -w$(P_SMALL_W),$(P_SHEAR_STAGES))
 P_FIG7_WINS := $(addprefix cs-w,$(P_FIG7_WINDOWS))
 P_FIG2_WINS := $(addsuffix -w$(P_BIG_W),$(P_FIG2_STAGES))
+# The band crossover (pipelines/observables.mk): the windows of P_FIG7_WINDOWS from
+# P_BAND_MIN_W on, at eps_cs and at the P_BAND_STAGES, on every sample of the ensemble
+# (not fig7's large sample alone: a single sample has no error to weight the crossover
+# fit with). An empty P_BAND_MIN_W, or a single sample: no band crossover.
+P_BAND_WINDOWS := $(strip $(if $(and $(P_BAND_MIN_W),$(filter-out 1,$(P_NSAMP))),$(foreach w,$(P_FIG7_WINDOWS),$(if $(shell awk 'BEGIN { exit !($w >= $(P_BAND_MIN_W)) }' && echo y),$w))))
+P_BAND_WINS := $(if $(P_BAND_WINDOWS),$(foreach t,cs $(P_BAND_STAGES),$(addprefix $t-w,$(P_BAND_WINDOWS))))
 P_CURVES := $(P_SAMPLES:%=$(P_RUN)/%/curve.txt)
 
 # --- pass 1: samples and curves ----------------------------------------------
@@ -173,7 +182,7 @@ P_GOAL_CS := $(filter $(P_CS_GOALS),$(MAKECMDGOALS))$(findstring /cs-w,$(MAKECMD
 P_STAGES_MK := $(P_O)/stages.mk
 P_CS_MK := $(P_O)/stages-cs.mk
 $(P_STAGES_MK): $(call p_deps,$(P_O)/curves/peaks.txt) pipelines/stages.sh
-	bash pipelines/stages.sh $(P_O)/curves/peaks.txt "$(P_DIV_DELTAS)" "$(P_SHEAR_DELTAS)" $(P_BIG_W) > $@.tmp
+	bash pipelines/stages.sh $(P_O)/curves/peaks.txt "$(P_DIV_DELTAS)" "$(P_SHEAR_DELTAS)" $(P_BIG_W) "$(P_BAND_DELTAS)" > $@.tmp
 	mv $@.tmp $@
 $(P_CS_MK): $(call p_deps,$(P_O)/shear/collapse.txt) pipelines/stage_cs.sh
 	bash pipelines/stage_cs.sh $(P_O)/shear/collapse.txt > $@.tmp
@@ -249,7 +258,8 @@ endef
 # Every (sample, window) pair any figure needs, each defined once.
 P_WIN_SET := $(sort $(foreach s,$(P_SAMPLES),$(addprefix $s/,$(P_DIV_WINS) $(P_SHEAR_WINS))) \
     $(addprefix $(P_MAP_SAMPLE)/,cv-w$(P_SMALL_W) cs-w$(P_SMALL_W)) \
-    $(foreach s,$(P_FIG7_SAMPLES),$(addprefix $s/,$(P_FIG7_WINS))) $(addprefix $(P_BIG)/,$(P_FIG2_WINS)))
+    $(foreach s,$(P_FIG7_SAMPLES),$(addprefix $s/,$(P_FIG7_WINS))) $(addprefix $(P_BIG)/,$(P_FIG2_WINS)) \
+    $(foreach s,$(P_SAMPLES),$(addprefix $s/,$(P_BAND_WINS))))
 p_level = $(if $(filter cs-w$(P_BIG_W),$2),$(call p_band_level,$1),$(if $(filter big,$1),$(P_BIG_MAP_LEVEL),$(P_MAP_LEVEL)))
 p_band_level = $(shell echo $$(( $(if $(filter big,$1),$(P_BIG_MAP_LEVEL),$(P_MAP_LEVEL)) + 1 )))
 p_win_words = $(subst /, ,$(subst -w, ,$1))

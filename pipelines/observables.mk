@@ -12,8 +12,9 @@
 #                        stage (corr/), fig-corr
 #   the plateau          gran-crossover over the raw divergence means (div/crossover.txt),
 #                        fig-plateau
-#   the band crossover   gran-crossover of each window-size curve at eps_cs from
-#                        P_BAND_MIN_W on (band/), both definitions of the crossover
+#   the band crossover   gran-crossover of each window-size curve from P_BAND_MIN_W on,
+#                        over the ensemble, at eps_cs and at the band stages (band/),
+#                        both definitions of the crossover
 #   successive windows   P_SUCCESSIVE windows in a row per divergence stage from one resume
 #                        (pipelines/windows.sh), gran-mean --windows, their spread
 #   the summary rows     pipelines/summary_observables.sh (docs/figures.md lists the keys)
@@ -87,21 +88,23 @@ $(P_O)/corr/xi.txt: $(call p_deps,$(P_DIV_STAGES:%=$(P_O)/corr/%.xi))
 	awk 'NR == FNR || !/^#/' $(P_IN) > $@.tmp && mv $@.tmp $@
 
 # --- the band width the method's way: crossover of the window-size curves -----------
-# Every window of P_FIG7_WINDOWS from P_BAND_MIN_W on, one gran-crossover each (the
-# curves share eps1 = eps_cs, so they are fitted one at a time). An empty P_BAND_MIN_W:
-# no band crossover (its rows none), and the summary needs no fig7 window.
-# A single sample (the paper's 45 000-grain one) has no ensemble error to weight the
-# crossover fit with: the band crossover is then not measured (summary: none).
-P_BAND_WINDOWS := $(strip $(if $(and $(P_BAND_MIN_W),$(filter-out 1,$(words $(P_FIG7_SAMPLES)))),$(foreach w,$(P_FIG7_WINDOWS),$(if $(shell awk 'BEGIN { exit !($w >= $(P_BAND_MIN_W)) }' && echo y),$w))))
-# What make pipe-cost counts: the summary's windows, these included.
-P_SUMMARY_WINS := $(sort $(P_SUMMARY_WINS) $(foreach s,$(P_FIG7_SAMPLES),$(addprefix $s/cs-w,$(P_BAND_WINDOWS))))
+# At eps_cs and at each band stage (P_BAND_STAGES, 0.65 eps_peak in the shipped studies),
+# every window of P_BAND_WINDOWS (figures.mk: P_FIG7_WINDOWS from P_BAND_MIN_W on) on
+# every sample of the ensemble: the mean over samples (mean/band/, errors over samples)
+# and one gran-crossover each (the curves of a stage share eps1, so they are fitted one
+# at a time). No band windows: no band crossover (its rows none).
+P_SUMMARY_WINS := $(sort $(P_SUMMARY_WINS) $(foreach s,$(P_SAMPLES),$(addprefix $s/,$(P_BAND_WINS))))
 define p_bandx
-$(P_O)/band/cs-w$1.txt: $(call p_deps,$(P_O)/mean/cg/cs-w$1.txt) | $(call P_T,crossover)
+$(P_O)/mean/band/$1.txt $(P_O)/mean/band/$1.samples &: $(call p_deps,$(foreach s,$(P_SAMPLES),$(P_O)/cg/$s/$1.txt) $(P_O)/stages/$(firstword $(subst -w, ,$1))) | $(call P_T,mean)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-mean $(foreach s,$(P_SAMPLES),$(P_O)/cg/$s/$1.txt) --tag eps1=$$$$(cat $(P_O)/stages/$(firstword $(subst -w, ,$1))) \
+	    --per-sample $(P_O)/mean/band/$1.samples -o $(P_O)/mean/band/$1.txt
+$(P_O)/band/$1.txt: $(call p_deps,$(P_O)/mean/band/$1.txt) | $(call P_T,crossover)
 	@mkdir -p $$(@D)
 	$(BIN)/gran-crossover --y shear --allow-none $(p_onset) $$< -q -o $$@
 endef
-$(foreach w,$(P_BAND_WINDOWS),$(eval $(call p_bandx,$w)))
-P_BANDX := $(P_BAND_WINDOWS:%=$(P_O)/band/cs-w%.txt)
+$(foreach w,$(P_BAND_WINS),$(eval $(call p_bandx,$w)))
+P_BANDX := $(P_BAND_WINS:%=$(P_O)/band/%.txt)
 
 # --- successive windows (P_SUCCESSIVE K > 1) -----------------------------------------
 # Per sample and divergence stage, K windows of P_SMALL_W in a row from one resume

@@ -149,7 +149,7 @@ fig6) # LEVEL SHEAR_DELTAS MEAN... COLLAPSE COLLAPSED SATURATION MAP DMAX
     dl=$(awk 'BEGIN { RS = "" } { print $2 }' "$dat/collapsed.dat" | paste -sd' ')
     du=$(awk 'BEGIN { RS = "" } { print $6 }' "$dat/collapsed.dat" | paste -sd' ')
     c=$out/shear/collapse.txt
-    gp fig6.gp "dl='$dl'; du='$du'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; ec=$(get ec 2); fit=\"$(fitlabel "$c" rho ρ_s)\\n$(fitlabel "$c" nu ν_s)\\n$(fitlabel "$c" ec ε_{cs})\\n$(verdict "$c")\"; errs=\"$(errnote "$c")\"; cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=4.6"
+    gp fig6.gp "dl='$dl'; du='$du'; deltas='$(words $deltas)'; eps='$(words $eps)'; sat=$sat; ec=$(get ec 2); fit=\"$(fitlabel "$c" rho ρ_s)\\n$(fitlabel "$c" nu ν_s)\\n$(fitlabel "$c" ec ε_{cs})\\n$(verdict "$c")\"; errs=\"$(errnote "$c")\"; cbmax=$(percentile 99 "$dat/map.dat" 5); w=14; h=5.8"
     ;;
 fig7) # WINDOWS MEAN... DMAX
     windows=$1; shift

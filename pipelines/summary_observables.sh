@@ -66,23 +66,23 @@ param fluct_rho_v_critical "$fslope" rho
 awk '!/^#/ && NF { if ($3 == 1) printf "xi_cv_over_Dmax %.6g %.3g scatter\n", $1, $2
                    else printf "xi_cv_over_Dmax %.6g none lower-bound\n", $1; found = 1; exit }
      END { if (!found) { print "summary_observables.sh: " FILENAME ": no xi row" > "/dev/stderr"; exit 1 } }' "$xi"
-# The band crossover: the crossover length of each window-size curve at eps_cs from
-# P_BAND_MIN_W on, both definitions; the error-weighted mean over the windows that have
-# one (error: the weighted mean's, times sqrt(chi2/dof) when the windows disagree); a
-# row per window as well. Onsets: onset_found -1 is an upper bound (inside the plateau
-# band from the first L), 0 no onset inside the scales.
-if [ ${#band[@]} -eq 0 ]; then
-    echo "band_crossover_over_Dmax none none none"
-    echo "band_onset_over_Dmax none none none"
-else
-    for f in "${band[@]}"; do
-        w=$(basename "$f" .txt); w=${w#cs-w}
+# The band crossover: the crossover length of each window-size curve from P_BAND_MIN_W
+# on, both definitions, per stage (eps_cs: keys band_*; a band stage b<D> at
+# eps_peak (1 - D): keys band_*_peak<1 - D>); the error-weighted mean over the windows
+# that have one (error: the weighted mean's, times sqrt(chi2/dof) when the windows
+# disagree); a row per window as well. Onsets: onset_found -1 is an upper bound (inside
+# the plateau band from the first L), 0 no onset inside the scales.
+# band_rows SUFFIX FILE...: one stage's rows.
+band_rows() {
+    local x=$1; shift
+    for f in "$@"; do
+        w=$(basename "$f" .txt); w=${w#*-w}
         awk -v w="$w" -v d="$d" '/^#/ { n = split(substr($0, 2), h, " "); for (i = 1; i <= n; i++) c[h[i]] = i; next }
             NF { k = split("Lstar Lstar_err found Lonset Lonset_err onset_found", need, " ")
                  for (i = 1; i <= k; i++) if (!(need[i] in c)) { print "summary_observables.sh: " FILENAME ": no column " need[i] > "/dev/stderr"; exit 1 }
                  print w, $c["Lstar"] / d, $c["Lstar_err"] / d, $c["found"], $c["Lonset"] / d, $c["Lonset_err"] / d, $c["onset_found"]; ok = 1; exit }
             END { if (!ok) { print "summary_observables.sh: " FILENAME ": no crossover row" > "/dev/stderr"; exit 1 } }' "$f"
-    done | awk '
+    done | awk -v x="$x" '
         function wmean(key, a, i, s, sw, m, chi, e) {
             if (!nv[a]) return 0
             for (i = 1; i <= nv[a]; i++) { sw += 1 / E[a, i] ^ 2; s += V[a, i] / E[a, i] ^ 2 }
@@ -94,18 +94,35 @@ else
           if ($4 == 1 && $3 > 0) { nv["c"]++; V["c", nv["c"]] = $2; E["c", nv["c"]] = $3 }
           if ($7 == 1 && $6 > 0) { nv["o"]++; V["o", nv["o"]] = $5; E["o", nv["o"]] = $6 }
           if ($7 == -1) { nup++; if (up == "" || $5 > up) up = $5 }
-          row[nw] = sprintf("band_crossover_over_Dmax_w%s %s\nband_onset_over_Dmax_w%s %s", $1,
-              $4 == 1 ? sprintf("%.6g %.3g fit", $2, $3) : "none none none", $1,
+          row[nw] = sprintf("band_crossover_over_Dmax%s_w%s %s\nband_onset_over_Dmax%s_w%s %s", x, $1,
+              $4 == 1 ? sprintf("%.6g %.3g fit", $2, $3) : "none none none", x, $1,
               $7 == 1 ? sprintf("%.6g %.3g fit", $5, $6) : ($7 == -1 ? sprintf("%.6g none upper-bound", $5) : "none none none")) }
         END {
-            if (!wmean("band_crossover_over_Dmax", "c")) print "band_crossover_over_Dmax none none none"
-            if (!wmean("band_onset_over_Dmax", "o")) {
-                if (nup == nw) printf "band_onset_over_Dmax %.6g none upper-bound\n", up
-                else print "band_onset_over_Dmax none none none"
+            if (!wmean("band_crossover_over_Dmax" x, "c")) print "band_crossover_over_Dmax" x " none none none"
+            if (!wmean("band_onset_over_Dmax" x, "o")) {
+                if (nup == nw) printf "band_onset_over_Dmax%s %.6g none upper-bound\n", x, up
+                else print "band_onset_over_Dmax" x " none none none"
             }
-            printf "band_windows %d %d count\n", nv["c"] + 0, nw
+            printf "band_windows%s %d %d count\n", x, nv["c"] + 0, nw
             for (i = 1; i <= nw; i++) print row[i]
         }'
+}
+if [ ${#band[@]} -eq 0 ]; then
+    echo "band_crossover_over_Dmax none none none"
+    echo "band_onset_over_Dmax none none none"
+else
+    # The stages in order of appearance (a file is STAGE-wW.txt): cs first, then the band stages.
+    stages=$(for f in "${band[@]}"; do b=$(basename "$f" .txt); echo "${b%%-w*}"; done | awk '!seen[$0]++')
+    for st in $stages; do
+        files=()
+        for f in "${band[@]}"; do b=$(basename "$f" .txt); [ "${b%%-w*}" = "$st" ] && files+=("$f"); done
+        case $st in
+        cs) x= ;;
+        b*) x=_peak$(awk -v d="${st#b}" 'BEGIN { printf "%.6g", 1 - d }') ;;
+        *) die "$st: a band stage is cs or b<D>" ;;
+        esac
+        band_rows "$x" "${files[@]}"
+    done
 fi
 # Successive windows: the critical stage's slope on the window-averaged samples.
 if [ -n "${succ:-}" ]; then

@@ -7,3 +7,4 @@ P_BIG_N :=                # no large sample: s01 plays its part
 P_BIG_MAP_LEVEL := 5      # s01's maps at the ensemble's level
 P_RATTLERS := keep        # the method's own choice (the systematics vary it)
 P_FIG_UNDER := out        # figures in $(OUT_ROOT)/sys/figures
+P_BAND_DELTAS :=          # the band crossover at eps_cs alone (its variants need no more windows)

@@ -40,11 +40,12 @@ if "$bin/gran-curve" --bin 1e-4 --smooth 5e-4 "$tmp/short.txt" > /dev/null 2> "$
     bad "gran-curve: accepted a curve without a peak"
 else grep -q "run the curves further" "$tmp/err" && ok "gran-curve: refuses a curve before its peak" || bad "gran-curve: wrong message"; fi
 # Stages placed relative to the maxima: the makefile make includes (one line a stage).
-bash "$P/stages.sh" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3 > "$tmp/st.mk"
+bash "$P/stages.sh" "$tmp/peaks.txt" "0.5" "0.25 0" 1e-3 "0.35" > "$tmp/st.mk"
 stv() { awk -v k="P_STAGE_$1" '$1 == k && $2 == ":=" { print $3 }' "$tmp/st.mk"; }
-if near "$(stv d0.5)" 0.0025 1e-4 && near "$(stv s0.25)" 0.006 1e-4 && near "$(stv p0)" 0.0065 1e-4 && near "$(stv cv)" 0.005 1e-4; then
-    ok "stages: eps_cv (1 - D), eps_peak (1 - D), eps_peak + (k - 1.5) W"
-else bad "stages: d0.5 $(stv d0.5) s0.25 $(stv s0.25) p0 $(stv p0)"; fi
+if near "$(stv d0.5)" 0.0025 1e-4 && near "$(stv s0.25)" 0.006 1e-4 && near "$(stv p0)" 0.0065 1e-4 && near "$(stv cv)" 0.005 1e-4 &&
+    near "$(stv b0.35)" 0.0052 1e-4; then
+    ok "stages: eps_cv (1 - D), eps_peak (1 - D), eps_peak + (k - 1.5) W, band stages eps_peak (1 - D)"
+else bad "stages: d0.5 $(stv d0.5) s0.25 $(stv s0.25) p0 $(stv p0) b0.35 $(stv b0.35)"; fi
 # A band along x - y = const (p = 1, q = -1) of Gaussian profile, sigma = 0.03 of
 # the spacing, on a 64 x 64 map of a 40 x 30 cell: FWHM = 2.3548 sigma x spacing
 # (gran-band, as the pipeline's band.txt is made).
@@ -96,6 +97,7 @@ awk '!/^#/ && NF != 4 { exit 1 }' "$tmp/fig/summary.txt" && ok "summary rows are
 okinds=" bootstrap fit scatter curvature profile rejected lower-bound upper-bound none "
 for k in rho_v_critical rho_v_critical_Lmin_over_Dmax rho_v_critical_Lmax_over_Dmax rho_nu_v null_rho_v null_nu_v \
     fluct_rho_v fluct_nu_v fluct_rho_v_critical xi_cv_over_Dmax band_crossover_over_Dmax band_onset_over_Dmax \
+    band_crossover_over_Dmax_peak0.65 band_onset_over_Dmax_peak0.65 \
     succ_rho_v_critical; do
     r=$(awk -v k="$k" '$1 == k { print $2, $3, $4 }' "$tmp/fig/summary.txt")
     set -- $r

@@ -106,8 +106,8 @@ vars=(-- BIN="$bin" PIPE_OUT="$tmp/array/out" PIPE_FIG="$tmp/array/fig")
 s=$(date +%s)
 "${study[@]}" "${vars[@]}" > "$tmp/submit1.log" 2>&1 || { cat "$tmp/submit1.log" >&2; bad "slurm-study.sh failed"; exit 1; }
 j1=$(sed -n 's/^slurm-study: pass 1: job array \([0-9]*\) .*/\1/p' "$tmp/submit1.log")
-grep -q ": 2 pass-1 tasks, 2 window tasks (22 windows)" "$tmp/submit1.log" && [ -n "$j1" ] &&
-    ok "slurm-study.sh tiny: 2 pass-1 tasks, 2 window tasks (22 windows) and the final job submitted" || bad "first submission: $(cat "$tmp/submit1.log")"
+grep -q ": 2 pass-1 tasks, 2 window tasks (26 windows)" "$tmp/submit1.log" && [ -n "$j1" ] &&
+    ok "slurm-study.sh tiny: 2 pass-1 tasks, 2 window tasks (26 windows) and the final job submitted" || bad "first submission: $(cat "$tmp/submit1.log")"
 run2=$tmp/array/out/run/s02
 # Catch sample s02's gran-biaxial (array task 1), freeze it once it has written a kept
 # checkpoint, and cancel the task: Slurm sends SIGCONT and SIGTERM to its processes.
@@ -150,7 +150,7 @@ c1=$(stat -c %Y "$tmp/array/out/run/s01/curve.txt" 2> /dev/null || echo none)
 
 "${study[@]}" --wait "${vars[@]}" > "$tmp/submit2.log" 2>&1 || { cat "$tmp/submit2.log" >&2; bad "the second submission did not complete"; }
 j1b=$(sed -n 's/^slurm-study: pass 1: job array \([0-9]*\) .*/\1/p' "$tmp/submit2.log")
-if grep -q ": 1 pass-1 tasks, 2 window tasks (22 windows)" "$tmp/submit2.log" && grep -q "final job .*: COMPLETED" "$tmp/submit2.log" &&
+if grep -q ": 1 pass-1 tasks, 2 window tasks (26 windows)" "$tmp/submit2.log" && grep -q "final job .*: COMPLETED" "$tmp/submit2.log" &&
     [ "$(cat "$tmp/array/out/slurm/"*/pass1.list | tail -1)" = "$tmp/array/out/run/s02/curve.txt" ]; then
     ok "the second submission sent only s02's pass 1 again, the windows and the final job: completed in $(elapsed "$s") s in all"
 else bad "second submission: $(grep slurm-study "$tmp/submit2.log" | paste -sd'|')"; fi
