@@ -33,7 +33,7 @@ function errkind(k,   n, p, i) {
 function sigmas(e) { return (isnum(e) && e + 0 > 0 && e + 0 <= 5 && e ~ /^[0-9]([.][0-9])?$/) ? " (" e "σ)" : "" }
 function cell(v, e, k) {
     if (k == "unconstrained") return isnum(v) ? "unconstrained (fit at " num(v) ")" : "unconstrained"
-    if (k == "rejected") return (isnum(e) && e + 0 > 0) ? "rejected (S/dof = " num(e) ")" : "rejected"
+    if (k == "rejected") return isnum(v) ? "rejected (optimum " num(v) ")" : "rejected"
     if (k == "lower-bound") return "> " num(v) sigmas(e)
     if (k == "upper-bound") return "< " num(v) sigmas(e)
     if (v == "none") return "none"
@@ -218,7 +218,7 @@ END {
     if (mode == "captions") {
         for (t = 1; t <= nt; t++) {
             line = tpl[t]; out = ""
-            while (match(line, /[{][A-Za-z0-9_]+[}]/)) {
+            while (match(line, /[{][A-Za-z0-9_.-]+[}]/)) {
                 k = substr(line, RSTART + 1, RLENGTH - 2)
                 if (!(k in val)) { print "results-doc: " FILENAME ": caption key '" k "' is not in the summary" > "/dev/stderr"; exit 1 }
                 out = out substr(line, 1, RSTART - 1) val[k]

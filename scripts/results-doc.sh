@@ -91,7 +91,7 @@ How a number is shown, by the `kind` column of `summary.txt`:
 | `none` | value | a number without an error (a resolution, a scale) |
 | `unconstrained` | unconstrained (fit at v) | the data do not bound the parameter; v is where the fit ended (often the edge of the search box), not a measurement |
 | `lower-bound`, `upper-bound` | > v, < v | the data bound it on one side only; v is the bound, followed by its confidence in σ when the summary's error column gives one (a number from 0 to 5 with at most one decimal) |
-| `rejected` | rejected (S/dof = e) | the collapse's model does not fit the data; the error column holds S per degree of freedom; the exponents are not measurements |
+| `rejected` | rejected (optimum v) | the collapse's model does not fit the data (its χ²/dof above the level fixed in advance, written in the figure and in `gran-collapse`'s table); v is where the quality is least, shown without its error: the exponents are not measurements |
 | any other | value (kind: err) | a kind this generator does not know: shown as it stands, never as value ± error |
 
 A value of `none` (nothing found) is shown as none.
@@ -240,16 +240,24 @@ EOF
 }
 
 # The README's generated blocks: between a line '<!-- begin generated: NAME ... -->' and
-# '<!-- end generated: NAME -->'. NAME gallery: the captions, from figures/quick/summary.txt.
-gallery() { "${AWK[@]}" -v mode=captions "$CAPTIONS" "$FIG/quick/summary.txt"; }
+# '<!-- end generated: NAME -->', a template with {key} placeholders filled from a summary:
+# NAME gallery: scripts/results-doc.captions from figures/quick/summary.txt; NAME answer
+# (issue 26's reading of the study): scripts/results-doc.answer from figures/paper/summary.txt.
+block() {
+    case $1 in
+    gallery) "${AWK[@]}" -v mode=captions "$CAPTIONS" "$FIG/quick/summary.txt" ;;
+    answer) "${AWK[@]}" -v mode=captions "$here/results-doc.answer" "$FIG/paper/summary.txt" ;;
+    *) echo "results-doc.sh: README: unknown generated block '$1'" >&2; return 1 ;;
+    esac
+}
 readme_spliced() { # README: README with its generated blocks made anew
-    local blk
-    blk=$(mktemp)
-    trap 'rm -f "$blk"' RETURN
-    gallery > "$blk"
-    awk -v blk="$blk" '
-        /^<!-- begin generated: gallery / { print; while ((getline l < blk) > 0) print l; skip = 1; found = 1; next }
-        /^<!-- end generated: gallery / { skip = 0 }
+    local dir name
+    dir=$(mktemp -d)
+    trap 'rm -rf "$dir"' RETURN
+    for name in $(awk '/^<!-- begin generated: / { print $4 }' "$1"); do block "$name" > "$dir/$name" || return 1; done
+    awk -v dir="$dir" '
+        /^<!-- begin generated: / { print; f = dir "/" $4; while ((getline l < f) > 0) print l; close(f); skip = 1; found = 1; next }
+        /^<!-- end generated: / { skip = 0 }
         !skip { print }
         END { if (skip) { print "results-doc.sh: README: a generated block without its end line" > "/dev/stderr"; exit 1 } }' "$1"
 }

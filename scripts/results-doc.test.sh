@@ -98,7 +98,8 @@ grep -q "headline 'engine, one thread, N = 202500 over N = 10000': no such row i
 w() { "$@" 2> "$t/w" || { cat "$t/w" >&2; return 1; }; grep -v "no such row in bench/results/md.txt" "$t/w" >&2 || true; }
 has "| 0.002865 ± 0.000015 |" "an error kind: value ± err, to the error's second significant digit"
 has "| 18.25 ± 0.54 | fit |" "a fit error: value ± err, its kind beside it"
-has "rejected (S/dof = 113.4)" "a rejected fit names S/dof"
+has "rejected (optimum 0.33)" "a rejected fit shows its optimum, without its error"
+hasnt "113[.]4" "a rejected fit's error is not shown"
 has "> 2.7 (2σ)" "a lower bound with its confidence"
 has "| < 0.0045 |" "an upper bound without one (err 0)"
 has "unconstrained (fit at 5)" "an unconstrained parameter says where the fit ended"
