@@ -51,3 +51,6 @@ null_rows() { # FIELD FILE
 }
 null_rows div "$nulldiv"
 null_rows shear "$nullshear"
+# The collapses' goodness of fit: chi2/dof and the level above which a fit is rejected.
+verdict_rows div "$div"
+verdict_rows shear "$shear"

@@ -32,3 +32,10 @@ row() { # row KEY FILE PARAM: value, err and error kind of PARAM's line (the bou
               else printf "%s %.6g %.3g %s\n", k, v, e, kind }' "$2" ||
         { echo "${SUMMARY_TOOL:-summary}: $2: no '$3' row" >&2; exit 1; }
 }
+verdict_rows() { # verdict_rows PREFIX FILE: a collapse's goodness of fit, "PREFIX_chi2_dof Q 0 none"
+    # and "PREFIX_chi2_level T 0 none" from its "# verdict V quality_per_dof Q level T" line
+    # (rejected when Q > T); "none none none" for a table without a verdict.
+    awk -v p="$1" '$1 == "#" && $2 == "verdict" { for (i = 3; i < NF; i++) { if ($i == "quality_per_dof") q = $(i + 1); if ($i == "level") t = $(i + 1) } }
+        END { if (q == "" || t == "") printf "%s_chi2_dof none none none\n%s_chi2_level none none none\n", p, p
+              else printf "%s_chi2_dof %.6g 0 none\n%s_chi2_level %.6g 0 none\n", p, q, p, t }' "$2"
+}

@@ -61,6 +61,12 @@ param null_nu_v "$null" nu
 param fluct_rho_v "$fluct" rho
 param fluct_nu_v "$fluct" nu
 param fluct_rho_v_critical "$fslope" rho
+# How well each fit describes its data: the collapses' chi2/dof and rejection level, the
+# power laws' chi2/dof (a slope whose chi2/dof is far above 1 is not a power law).
+verdict_rows null "$null"
+verdict_rows fluct "$fluct"
+awk -v a="$(get "$slope" chi2_dof 2)" -v b="$(get "$fslope" chi2_dof 2)" \
+    'BEGIN { printf "rho_v_critical_chi2_dof %.6g 0 none\nfluct_rho_v_critical_chi2_dof %.6g 0 none\n", a, b }'
 # xi at the critical stage (gran-corr, lengths already in D_max): found 0 means C stays
 # above 1/e out to half the cell, a lower bound.
 awk '!/^#/ && NF { if ($3 == 1) printf "xi_cv_over_Dmax %.6g %.3g scatter\n", $1, $2

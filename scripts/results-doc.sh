@@ -98,7 +98,7 @@ A value of `none` (nothing found) is shown as none.
 EOF
     # The paper comparison: the one-setting summaries of the shipped scales beside the method.
     local cmp=() names=()
-    for s in paper quick; do
+    for s in paper paper-keep quick; do
         [[ -f $FIG/$s/summary.txt ]] && { cmp+=("figures/$s/summary.txt"); names+=("$s"); }
     done
     if ((${#cmp[@]})); then
