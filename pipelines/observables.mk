@@ -53,6 +53,13 @@ $(P_O)/obs/fluct-slope-critical.txt: $(call p_deps,$(P_O)/mean/fcg/$(P_CRIT_WIN)
 	@mkdir -p $(@D)
 	$(BIN)/gran-slope --y div $< $(call p_boot,$(P_O)/mean/fcg/$(P_CRIT_WIN).samples) -q -o $@
 
+# The fluctuation field's power law at every divergence stage, over the middle scales
+# (pipelines/fluct_slopes.sh: from 1.5 D_max to a quarter of the cell), fig-fluct (c).
+P_FLUCT_SLOPES := $(P_O)/obs/fluct-slopes.txt
+$(P_FLUCT_SLOPES): $(call p_deps,$(foreach w,$(P_DIV_WINS),$(P_O)/mean/fcg/$w.txt $(P_O)/mean/fcg/$w.samples) $(P_O)/dmax.txt) pipelines/fluct_slopes.sh | $(call P_T,slope)
+	@mkdir -p $(@D)
+	bash pipelines/fluct_slopes.sh $(BIN) $(P_O) $(P_O)/dmax.txt $(if $(call p_boot,x),$(P_BOOT),0) "$(P_DIV_WINS)" > $@.tmp && mv $@.tmp $@
+
 # --- collapses beside the divergence one, with its options -------------------------
 # $(call p_divlike,DIR,MEANS): DIR/long.txt, DIR/samples.txt and DIR/collapse.txt,
 # DIR/collapsed.txt exactly as div/ (--y div --ec eps_cv, the same bootstrap, the
@@ -156,7 +163,7 @@ $(foreach f,$(P_OBS_FIGS),$(eval $f: $(P_F)/$f.png $(P_F)/$f.pdf))
 figures: $(P_OBS_FIGS)
 $(P_OBS_FIGS): $(P_STAGES_MK)
 
-P_FLUCT_IN := $(P_CGALL_MEANS) $(P_FLUCT_MEANS) $(P_O)/dmax.txt
+P_FLUCT_IN := $(P_CGALL_MEANS) $(P_FLUCT_MEANS) $(P_O)/dmax.txt $(P_FLUCT_SLOPES)
 $(P_F)/fig-fluct.png $(P_F)/fig-fluct.pdf &: $(call p_deps,$(P_FLUCT_IN)) pipelines/fig-fluct.gp pipelines/common.gp
 	bash $(P_GP) fig-fluct $(P_O) $(P_F) "$(P_DIV_WINS)"
 P_CORR_IN := $(P_DIV_STAGES:%=$(P_O)/corr/%.txt) $(P_O)/corr/xi.txt
@@ -169,7 +176,7 @@ $(P_F)/fig-plateau.png $(P_F)/fig-plateau.pdf &: $(call p_deps,$(P_PLATEAU_IN)) 
 # --- the summary rows (appended to summary.txt by the summary rule) -----------------
 P_OBS_IN := --dmax $(P_O)/dmax.txt --slope $(P_O)/obs/slope-critical.txt --div $(P_O)/div/collapse.txt \
     --null $(P_O)/divnull/collapse.txt --fluct $(P_O)/fluct/collapse.txt \
-    --fluct-slope $(P_O)/obs/fluct-slope-critical.txt --xi $(P_O)/corr/$(P_CRIT_D:%=d%).xi \
+    --fluct-slope $(P_O)/obs/fluct-slope-critical.txt --fluct-slopes $(P_FLUCT_SLOPES) --xi $(P_O)/corr/$(P_CRIT_D:%=d%).xi \
     $(foreach f,$(P_BANDX),--band $f) $(P_SUCC_SUMMARY)
 P_OBS_FILES := $(filter-out --%,$(P_OBS_IN))
 $(P_F)/summary.txt: $(call p_deps,$(P_OBS_FILES)) pipelines/summary_observables.sh

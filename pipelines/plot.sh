@@ -185,7 +185,9 @@ fig-fluct) # DIV_WINS: raw (both fields) and fluctuation means per divergence wi
               col "$out/mean/${k#*:}/$w.txt" level W L div div_err shear shear_err n eps1; } > "$dat/${k%%:*}-$e.txt"
         done
     done
-    gp fig-fluct.gp "dir='$dat'; stages='$(words $stages)'; dmax=$(dmax); w=12; h=5"
+    { echo "# delta rho rho_err chi2_dof Lmin Lmax"; col "$out/obs/fluct-slopes.txt" delta rho rho_err chi2_dof Lmin Lmax; } > "$dat/fluct-slopes.txt"
+    nrho=$(awk '!/^#/ && NF && $2 != "none" { n++ } END { print n + 0 }' "$dat/fluct-slopes.txt")
+    gp fig-fluct.gp "dir='$dat'; stages='$(words $stages)'; dmax=$(dmax); nrho=$nrho; w=17; h=5"
     ;;
 fig-corr) # DIV_STAGES: C(r) and xi per divergence stage (out/corr/)
     stages=""

@@ -7,10 +7,10 @@
 # none (nothing measured: value and err none). A number the data do not bound is never
 # written as a value with an error.
 # usage: summary_observables.sh --dmax F --slope F --div F --null F --fluct F
-#            --fluct-slope F --xi F [--band F]... [--succ F --succ-spread F]
+#            --fluct-slope F --fluct-slopes F --xi F [--band F]... [--succ F --succ-spread F]
 #   --slope, --fluct-slope: gran-slope at the critical stage (raw, fluctuation);
 #   --div, --null, --fluct: gran-collapse of the raw, reshuffled and fluctuation
-#   divergence means; --xi: gran-corr --summary of the critical stage; --band: one
+#   divergence means; --fluct-slopes: pipelines/fluct_slopes.sh's table; --xi: gran-corr --summary of the critical stage; --band: one
 #   gran-crossover table per window of the window-size study at eps_cs; --succ:
 #   gran-slope of the critical stage's successive windows averaged per sample, and
 #   --succ-spread their gran-mean --window-spread table (the number of windows).
@@ -21,14 +21,14 @@ while [ $# -gt 0 ]; do
     [ $# -ge 2 ] || { echo "summary_observables.sh: $1 needs a file" >&2; exit 2; }
     case $1 in
     --dmax) dmax=$2 ;; --slope) slope=$2 ;; --div) div=$2 ;; --null) null=$2 ;;
-    --fluct) fluct=$2 ;; --fluct-slope) fslope=$2 ;; --xi) xi=$2 ;; --band) band+=("$2") ;;
+    --fluct) fluct=$2 ;; --fluct-slope) fslope=$2 ;; --fluct-slopes) fslopes=$2 ;; --xi) xi=$2 ;; --band) band+=("$2") ;;
     --succ) succ=$2 ;; --succ-spread) spread=$2 ;;
     *) echo "summary_observables.sh: unknown option $1" >&2; exit 2 ;;
     esac
     shift 2
 done
-for v in dmax slope div null fluct fslope xi; do
-    [ -n "${!v:-}" ] || { echo "summary_observables.sh: missing --${v/fslope/fluct-slope}" >&2; exit 2; }
+for v in dmax slope div null fluct fslope fslopes xi; do
+    [ -n "${!v:-}" ] || { o=${v/fslopes/fluct-slopes}; echo "summary_observables.sh: missing --${o/fslope/fluct-slope}" >&2; exit 2; }
     [ -r "${!v}" ] || die "${!v}: cannot read"
 done
 d=$(cat "$dmax")
@@ -65,6 +65,17 @@ param fluct_rho_v_critical "$fslope" rho
 # power laws' chi2/dof (a slope whose chi2/dof is far above 1 is not a power law).
 verdict_rows null "$null"
 verdict_rows fluct "$fluct"
+# The fluctuation field's power law over the middle scales (fluct_slopes.sh), at the
+# critical stage (the smallest Delta) and at the stage farthest from it (the largest).
+awk '$1 == "#" && $2 == "errors" { k = $3; next } /^#/ || !NF { next }
+     { n++; if (n == 1 || $1 < dl) { dl = $1; c = $0 } if (n == 1 || $1 > dh) { dh = $1; f = $0 } }
+     END { if (!n) { print "summary_observables.sh: " FILENAME ": no slope rows" > "/dev/stderr"; exit 1 }
+           split(c, C, " "); split(f, F, " ")
+           if (C[3] == "none") print "fluct_rho_mid_critical none none none\nfluct_rho_mid_critical_chi2_dof none none none"
+           else printf "fluct_rho_mid_critical %.6g %.3g %s\nfluct_rho_mid_critical_chi2_dof %.4g 0 none\n", C[3], C[4], k, C[5]
+           if (F[3] == "none") printf "fluct_rho_mid_far none none none\nfluct_rho_mid_far_delta %.4g 0 none\nfluct_rho_mid_far_chi2_dof none none none\n", F[1]
+           else printf "fluct_rho_mid_far %.6g %.3g %s\nfluct_rho_mid_far_delta %.4g 0 none\nfluct_rho_mid_far_chi2_dof %.4g 0 none\n", F[3], F[4], k, F[1], F[5]
+           printf "fluct_rho_mid_Lmin_over_Dmax %.4g 0 none\nfluct_rho_mid_Lmax_over_Dmax %.4g 0 none\n", C[6], C[7] }' "$fslopes"
 awk -v a="$(get "$slope" chi2_dof 2)" -v b="$(get "$fslope" chi2_dof 2)" \
     'BEGIN { printf "rho_v_critical_chi2_dof %.6g 0 none\nfluct_rho_v_critical_chi2_dof %.6g 0 none\n", a, b }'
 # xi at the critical stage (gran-corr, lengths already in D_max): found 0 means C stays
