@@ -49,7 +49,7 @@ P_KEYS := P_NSAMP P_N P_SEED0 P_BIG_N P_BIG_SEED P_PREP_METHOD P_D_MAX P_KN_LEVE
     P_I P_MU P_DAMPING P_INTEGRATOR P_DT P_EPS P_CURVE_EVERY P_CKPT_EVERY P_KEEP_UNTIL P_KEEP_EVERY \
     P_THREADS P_SMOOTH P_DIV_DELTAS P_SHEAR_DELTAS P_SMALL_W P_BIG_W P_FIG7_WINDOWS P_FIG3_EPS P_FIG3_W \
     P_MAP_LEVEL P_BIG_MAP_LEVEL P_RATTLERS P_RATTLER_MIN P_NSHUFFLES P_SHUFFLE_SEED P_BOOT P_BOOT_MIN \
-    P_SAMPLE_DIR P_RUN_DIR P_FIG_UNDER P_BAND_MIN_W P_BAND_DELTAS P_ONSET_FRACTION P_SUCCESSIVE
+    P_SAMPLE_DIR P_RUN_DIR P_FIG_UNDER P_BAND_MIN_W P_BAND_DELTAS P_BAND_CELL P_ONSET_FRACTION P_SUCCESSIVE
 P_VARS_BEFORE := $(filter P_%,$(.VARIABLES))
 ifeq ($(wildcard $(STUDY)),)
 ifneq ($(filter fig% figures summary pipe-% sweep fss systematics acc-samples,$(MAKECMDGOALS)),)
@@ -333,8 +333,26 @@ $(P_O)/shear/collapse.txt $(P_O)/shear/collapsed.txt &: $(call p_deps,$(P_O)/she
 	    --max-eps $$(awk '$$1 == "max_eps" { print $$2 }' $(P_O)/shear/saturation.txt) \
 	    --collapsed $(P_O)/shear/collapsed.txt -q -o $(P_O)/shear/collapse.txt
 # The band of each sample's large-window shear map at eps_cs (gran-band: direction,
-# existence test, FWHM and the map's resolution), one block per map.
-$(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(P_O)/map/$s/cs-w$(P_BIG_W)-k$(call p_band_level,$s).txt)) | $(call P_T,band)
+# existence test, FWHM and the map's resolution), one block per map. With P_BAND_CELL
+# the maps have a fixed physical resolution: the finest dyadic level whose cell edge is
+# at least P_BAND_CELL D_max (the level read from the triangle table's cell and D_max
+# when the recipe runs), so that band widths compare across cell sizes; without it,
+# one level finer than the study's map level.
+ifneq ($(P_BAND_CELL),)
+p_band_map = $(P_O)/map/$1/cs-w$(P_BIG_W)-band.txt
+define p_bandmap
+$(call p_band_map,$1): $(call p_deps,$(P_O)/win/$1/cs-w$(P_BIG_W).tri $(P_O)/dmax.txt) | $(call P_T,cg)
+	@mkdir -p $$(@D)
+	$(BIN)/gran-cg --fields shear --map-level $$$$(awk -v d="$$$$(cat $(P_O)/dmax.txt)" -v c=$(P_BAND_CELL) \
+	    '$$$$1 == "#" && $$$$2 == "cell" { e = $$$$3 < $$$$4 ? $$$$3 : $$$$4; k = 0; while (e / 2 ^ (k + 1) >= c * d) k++; print k; f = 1; exit } \
+	     END { exit !f }' $$<) --map $$@ $$< -o $$@.cg
+	rm -f $$@.cg
+endef
+$(foreach s,$(P_FIG7_SAMPLES),$(eval $(call p_bandmap,$s)))
+else
+p_band_map = $(P_O)/map/$1/cs-w$(P_BIG_W)-k$(call p_band_level,$1).txt
+endif
+$(P_O)/band.txt: $(call p_deps,$(foreach s,$(P_FIG7_SAMPLES),$(call p_band_map,$s))) | $(call P_T,band)
 	for f in $(P_IN); do $(BIN)/gran-band $$f; done > $@.tmp && mv $@.tmp $@
 
 # --- figures -----------------------------------------------------------------

@@ -57,6 +57,7 @@ P_BOOT := 200             # bootstrap replicates over samples (eps_cv, eps_peak,
 P_BOOT_MIN := 5           # used from this many samples on (below: the curvature rule)
 P_BAND_MIN_W := 5e-5       # band_crossover_over_Dmax: the crossovers of the P_FIG7_WINDOWS curves from this window on (empty: not measured)
 P_BAND_DELTAS := 0.35       # band stages eps1 = eps_peak (1 - D) of the band crossover, beside eps_cs (0.35: 0.65 eps_peak, where the method looks; empty: eps_cs alone)
+P_BAND_CELL := 1          # band maps (band_width_over_Dmax) at a fixed physical resolution: cell edge at least this many D_max, the finest dyadic level (empty: one level finer than the map level)
 P_ONSET_FRACTION :=       # gran-crossover --onset-fraction, the plateau onset's band (empty: the tool's, 0.1)
 P_SUCCESSIVE := 4           # successive windows of P_SMALL_W per divergence stage, from one resume (1: none; pipelines/windows.sh)
 

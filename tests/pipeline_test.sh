@@ -128,6 +128,11 @@ for c in div divnull fluct; do
         ok "$c collapse: 3 curves, the Delta = 0 one left out" || bad "$c collapse: $nc curves (expected the 3 with Delta > 0)"
 done
 grep -qx '# key value err kind' "$tmp/fig/summary.txt" && ok "summary header names the kind column" || bad "summary header"
+# The band maps at a fixed physical resolution (tiny: P_BAND_CELL 1): the finest dyadic
+# level whose cell edge is at least one D_max, so 1 <= edge / D_max < 2 on every map.
+res=$(for m in "$tmp"/out/map/*/cs-w2.4e-3-band.txt; do
+    awk -v d="$(cat "$tmp/out/dmax.txt")" '$1 == "#" && $2 == "cellsize" { e = $3 < $4 ? $3 : $4; print (e / d >= 1 && e / d < 2) ? "ok" : "bad:" e / d; exit }' "$m"; done | sort -u | paste -sd' ')
+[ "$res" = ok ] && ok "band maps: cell edge between 1 and 2 D_max" || bad "band maps' cell edges: '$res'"
 
 # The numbers against the golden files (relative tolerance: fits are iterative).
 compared="fig/summary.txt out/curves/peaks.txt out/curves/mean.txt out/div/collapse.txt out/shear/collapse.txt
