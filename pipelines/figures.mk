@@ -457,13 +457,22 @@ p_todo = $(words $(filter-out $(wildcard $1),$1)) $(words $1)
 p_big = $(filter big/%,$1)
 p_small = $(filter-out big/%,$1)
 P_COST_WSTRAIN := $(shell awk 'BEGIN { print $(or $(P_KEEP_EVERY),$(P_CKPT_EVERY)) / 2 + 1.02 * $(P_SMALL_W) + 2e-5 }')
+# A window wider than P_SMALL_W (fig7's, the band's, P_BIG_W) runs its own width: one
+# 'window:STRAIN' line per width, STRAIN the re-run below the stage plus the width.
+P_COST_WIDE := $(filter-out $(P_SMALL_W),$(sort $(P_FIG7_WINDOWS) $(P_BIG_W)))
+p_cost_strain = $(shell awk 'BEGIN { print $(or $(P_KEEP_EVERY),$(P_CKPT_EVERY)) / 2 + 1.02 * $1 + 2e-5 }')
+p_tri = $(addprefix $(P_O)/win/,$(addsuffix .tri,$1))
+p_narrow = $(filter-out $(foreach w,$(P_COST_WIDE),%-w$w),$1)
+# $(call p_cost_windows,GRAINS,WINS): the window lines of one sample size.
+p_cost_windows = 'window $1 $(call p_todo,$(call p_tri,$(call p_narrow,$2)))' \
+    $(foreach w,$(P_COST_WIDE),$(if $(filter %-w$w,$2),'window:$(call p_cost_strain,$w) $1 $(call p_todo,$(call p_tri,$(filter %-w$w,$2)))'))
 pipe-cost: | $(call P_T,prepare biaxial)
 	+@printf '%s\n' 'prep $(P_N) $(call p_todo,$(P_SAMPLES:%=$(P_SAMPLE_DIR)/%.gran))' \
 	    'run $(P_N) $(call p_todo,$(P_CURVES))' \
-	    'window $(P_N) $(call p_todo,$(addprefix $(P_O)/win/,$(addsuffix .tri,$(call p_small,$(P_SUMMARY_WINS)))))' \
+	    $(call p_cost_windows,$(P_N),$(call p_small,$(P_SUMMARY_WINS))) \
 	    $(if $(P_SUCC_TRI1),'window $(P_N) $(call p_todo,$(P_SUCC_TRI1))') \
 	    $(if $(P_BIG_N),'prep $(P_BIG_N) $(call p_todo,$(P_SAMPLE_DIR)/big.gran)' 'run $(P_BIG_N) $(call p_todo,$(P_RUN)/big/curve.txt)' \
-	    'window $(P_BIG_N) $(call p_todo,$(addprefix $(P_O)/win/,$(addsuffix .tri,$(call p_big,$(P_SUMMARY_WINS)))))') | \
+	    $(call p_cost_windows,$(P_BIG_N),$(call p_big,$(P_SUMMARY_WINS)))) | \
 	    bash pipelines/cost.sh $(P_NAME) $(BIN) '$(strip $(P_PREP_OPTS))' '$(strip $(P_DEM))' '$(P_D_MAX)' $(P_EPS) $(P_COST_WSTRAIN)
 
 # Issue 26's observables (the critical stage's slope, the null's and the fluctuation's
