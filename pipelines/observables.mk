@@ -77,6 +77,28 @@ endef
 $(eval $(call p_divlike,divnull,$(P_NULL_DIV_MEANS)))
 $(eval $(call p_divlike,fluct,$(P_FLUCT_MEANS)))
 
+# --- the collapse over the method's stages alone ------------------------------------
+# The raw and reshuffled divergence collapses again with the stages farther than
+# P_METHOD_DELTA left out as well (the method's stages run from about Delta = 0.6 down;
+# the far ones are kept in the main collapse as an option of the study): method/,
+# methodnull/ (collapse.txt only). An empty P_METHOD_DELTA, no stage beyond it, or fewer
+# than two stages within it: none.
+P_METHOD_FAR := $(strip $(if $(P_METHOD_DELTA),$(foreach d,$(P_DIV_DELTAS),$(if $(shell awk 'BEGIN { exit !($d > $(P_METHOD_DELTA)) }' && echo y),d$d))))
+# A collapse needs two curves: the stages with 0 < D <= P_METHOD_DELTA.
+P_METHOD_NCURVES := $(words $(filter-out $(P_METHOD_FAR) $(P_DIV_NOFIT),$(P_DIV_STAGES)))
+ifneq ($(and $(P_METHOD_FAR),$(filter-out 0 1,$(P_METHOD_NCURVES))),)
+P_METHOD_EXCL := $(P_DIV_NOFIT:%=$(P_O)/stages/%) $(P_METHOD_FAR:%=$(P_O)/stages/%)
+define p_method
+$(P_O)/$1/collapse.txt: $(call p_deps,$(P_O)/$2/long.txt $(P_O)/$2/samples.txt $(P_O)/stages/cv $(P_METHOD_EXCL)) | $(call P_T,collapse)
+	@mkdir -p $$(@D)
+	$$(LAUNCH) $(BIN)/gran-collapse $(P_O)/$2/long.txt --y div --ec $$$$(cat $(P_O)/stages/cv) -q $(call p_boot,$(P_O)/$2/samples.txt) \
+	    --exclude-eps $$$$(cat $(P_METHOD_EXCL) | paste -sd, -) -o $$@
+endef
+$(eval $(call p_method,method,div))
+$(eval $(call p_method,methodnull,divnull))
+P_METHOD_SUMMARY := --method $(P_O)/method/collapse.txt --method-null $(P_O)/methodnull/collapse.txt --method-delta $(P_METHOD_DELTA)
+endif
+
 # --- the plateau against Delta: crossovers of the raw divergence curves -------------
 $(P_O)/div/crossover.txt: $(call p_deps,$(P_O)/div/long.txt) | $(call P_T,crossover)
 	$(BIN)/gran-crossover --y div --allow-none $(p_onset) $< -q -o $@
@@ -177,8 +199,8 @@ $(P_F)/fig-plateau.png $(P_F)/fig-plateau.pdf &: $(call p_deps,$(P_PLATEAU_IN)) 
 P_OBS_IN := --dmax $(P_O)/dmax.txt --slope $(P_O)/obs/slope-critical.txt --div $(P_O)/div/collapse.txt \
     --null $(P_O)/divnull/collapse.txt --fluct $(P_O)/fluct/collapse.txt \
     --fluct-slope $(P_O)/obs/fluct-slope-critical.txt --fluct-slopes $(P_FLUCT_SLOPES) --xi $(P_O)/corr/$(P_CRIT_D:%=d%).xi \
-    $(foreach f,$(P_BANDX),--band $f) $(P_SUCC_SUMMARY)
-P_OBS_FILES := $(filter-out --%,$(P_OBS_IN))
+    $(foreach f,$(P_BANDX),--band $f) $(P_SUCC_SUMMARY) $(P_METHOD_SUMMARY)
+P_OBS_FILES := $(filter-out --% $(P_METHOD_DELTA),$(P_OBS_IN))
 $(P_F)/summary.txt: $(call p_deps,$(P_OBS_FILES)) pipelines/summary_observables.sh
 
 endif

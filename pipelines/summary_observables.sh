@@ -8,12 +8,15 @@
 # written as a value with an error.
 # usage: summary_observables.sh --dmax F --slope F --div F --null F --fluct F
 #            --fluct-slope F --fluct-slopes F --xi F [--band F]... [--succ F --succ-spread F]
+#            [--method F --method-null F --method-delta D]
 #   --slope, --fluct-slope: gran-slope at the critical stage (raw, fluctuation);
 #   --div, --null, --fluct: gran-collapse of the raw, reshuffled and fluctuation
 #   divergence means; --fluct-slopes: pipelines/fluct_slopes.sh's table; --xi: gran-corr --summary of the critical stage; --band: one
 #   gran-crossover table per window of the window-size study at eps_cs; --succ:
 #   gran-slope of the critical stage's successive windows averaged per sample, and
-#   --succ-spread their gran-mean --window-spread table (the number of windows).
+#   --succ-spread their gran-mean --window-spread table (the number of windows);
+#   --method, --method-null: the raw and reshuffled divergence collapses over the
+#   stages Delta <= D alone (the method's stages).
 set -euo pipefail
 die() { echo "summary_observables.sh: $*" >&2; exit 1; }
 band=()
@@ -23,6 +26,7 @@ while [ $# -gt 0 ]; do
     --dmax) dmax=$2 ;; --slope) slope=$2 ;; --div) div=$2 ;; --null) null=$2 ;;
     --fluct) fluct=$2 ;; --fluct-slope) fslope=$2 ;; --fluct-slopes) fslopes=$2 ;; --xi) xi=$2 ;; --band) band+=("$2") ;;
     --succ) succ=$2 ;; --succ-spread) spread=$2 ;;
+    --method) method=$2 ;; --method-null) methodnull=$2 ;; --method-delta) mdelta=$2 ;;
     *) echo "summary_observables.sh: unknown option $1" >&2; exit 2 ;;
     esac
     shift 2
@@ -152,4 +156,17 @@ if [ -n "${succ:-}" ]; then
 else
     echo "succ_rho_v_critical none none none"
     echo "succ_windows 1 0 count"
+fi
+# The collapses over the method's stages alone (Delta <= method_max_delta).
+if [ -n "${method:-}" ]; then
+    [ -n "${methodnull:-}" ] && [ -n "${mdelta:-}" ] || { echo "summary_observables.sh: --method needs --method-null and --method-delta" >&2; exit 2; }
+    echo "method_max_delta $mdelta 0 none"
+    param rho_v_method "$method" rho
+    param nu_v_method "$method" nu
+    verdict_rows div_method "$method"
+    param null_rho_v_method "$methodnull" rho
+    param null_nu_v_method "$methodnull" nu
+    verdict_rows null_method "$methodnull"
+else
+    echo "method_max_delta none none none"
 fi

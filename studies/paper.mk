@@ -60,6 +60,7 @@ P_BAND_DELTAS := 0.35       # band stages eps1 = eps_peak (1 - D) of the band cr
 P_BAND_CELL := 1          # band maps (band_width_over_Dmax) at a fixed physical resolution: cell edge at least this many D_max, the finest dyadic level (empty: one level finer than the map level)
 P_ONSET_FRACTION :=       # gran-crossover --onset-fraction, the plateau onset's band (empty: the tool's, 0.1)
 P_SUCCESSIVE := 4           # successive windows of P_SMALL_W per divergence stage, from one resume (1: none; pipelines/windows.sh)
+P_METHOD_DELTA := 0.6       # the collapses again over the stages Delta <= this alone (the method's stages; empty: no such collapse)
 
 # --- where things go --------------------------------------------------------------
 P_SAMPLE_DIR :=           # prepared samples, under OUT_ROOT (empty: NAME/samples)

@@ -98,6 +98,7 @@ okinds=" bootstrap fit scatter curvature profile rejected lower-bound upper-boun
 for k in rho_v_critical rho_v_critical_Lmin_over_Dmax rho_v_critical_Lmax_over_Dmax rho_nu_v null_rho_v null_nu_v \
     fluct_rho_v fluct_nu_v fluct_rho_v_critical xi_cv_over_Dmax band_crossover_over_Dmax band_onset_over_Dmax \
     band_crossover_over_Dmax_peak0.65 band_onset_over_Dmax_peak0.65 fluct_rho_mid_critical fluct_rho_mid_far \
+    rho_v_method nu_v_method null_rho_v_method \
     succ_rho_v_critical; do
     r=$(awk -v k="$k" '$1 == k { print $2, $3, $4 }' "$tmp/fig/summary.txt")
     set -- $r
