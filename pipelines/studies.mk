@@ -70,7 +70,9 @@ s_check = $(if $(filter $1,$(S_PARAMS)),,$(error make $(filter $(P_STUDY_GOALS),
 s_name = $(if $(filter $2,$(S_BASE_$1)),$(P_NAME),$(P_NAME)_$1_$2)
 s_file = $(S_DIR)/$1.mk
 s_summary = $(if $(filter $(P_NAME),$1),$(P_F)/summary.txt,$(OUT_ROOT)/$1/figures/summary.txt)
-# The keys a setting overrides, one 'KEY := value' a word (| for the space), and what it shares.
+# The keys a setting overrides, one 'KEY := value' a word (| for the space), and what it
+# shares: the base's samples and pass-1 runs, or its own (an empty folder key: a base that
+# shares another study's folders must not pass them to a setting that changes the physics).
 s_nsamp_n = $(shell awk 'BEGIN { k = int($(P_N) * $(P_NSAMP) / $1 + 0.5); m = $(P_BOOT_MIN); print k < m ? m : k }')
 s_keys = $(strip \
     $(if $(filter inertial,$1),P_I|:=|$2) $(if $(filter mu,$1),P_MU|:=|$2) \
@@ -79,8 +81,8 @@ s_keys = $(strip \
     $(if $(filter integrator,$1),P_INTEGRATOR|:=|$(firstword $(subst -, ,$2)) P_DT|:=|$(word 2,$(subst -, ,$2))) \
     $(if $(filter window,$1),P_SMALL_W|:=|$2) $(if $(filter rattlers,$1),P_RATTLERS|:=|$2) \
     $(if $(filter nsamp,$1),P_NSAMP|:=|$2) $(if $(filter n,$1),P_N|:=|$2 P_NSAMP|:=|$(call s_nsamp_n,$2)) \
-    $(if $(filter-out kn-level d-max n,$1),P_SAMPLE_DIR|:=|$(P_SAMPLE_KEY)) \
-    $(if $(filter window rattlers nsamp,$1),P_RUN_DIR|:=|$(P_RUN_KEY)) P_FIG_UNDER|:=|out)
+    $(if $(filter-out kn-level d-max n,$1),P_SAMPLE_DIR|:=|$(P_SAMPLE_KEY),P_SAMPLE_DIR|:=|) \
+    $(if $(filter window rattlers nsamp,$1),P_RUN_DIR|:=|$(P_RUN_KEY),P_RUN_DIR|:=|) P_FIG_UNDER|:=|out)
 
 # One setting: its study file (rewritten only when its text changes; written under -n
 # too, so that make -n shows the setting's plan), and its summary, made by the setting's
