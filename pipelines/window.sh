@@ -8,24 +8,14 @@
 #   options are those of pass 1; they apply when the window starts from the sample
 #   itself, the stage lying before the first checkpoint)
 set -euo pipefail
+# shellcheck source=pipelines/ckpt_lookup.sh
+. "$(dirname "$0")/ckpt_lookup.sh"   # ckpt_start
 bin=$1 sample=$2 ckdir=$3 e=$(cat "$4") w=$5 out=$6 threads=$7 grad_options=$8
 shift 8
 mkdir -p "$(dirname "$out")"
 tmp=$(mktemp -d "$(dirname "$out")/.window.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-# index.txt: "# file eps1 step"; pick the largest eps1 not above the target.
-ck=$(awk -v e="$e" '
-    /^#/ { if ($2 == "file") for (i = 2; i <= NF; i++) c[$i] = i - 1; next }
-    NF && $c["eps1"] <= e && (best == "" || $c["eps1"] > bestv) { best = $c["file"]; bestv = $c["eps1"] }
-    END { print best }' "$ckdir/index.txt")
-if [ -n "$ck" ]; then
-    case $ck in /*) ;; *) ck=$ckdir/$ck ;; esac
-    start=(--resume "$ck")   # the run's physics options come from the checkpoint
-    dem_options=()
-else
-    start=("$sample")
-    dem_options=("$@")
-fi
+ckpt_start "$ckdir" "$e" "$sample" "$@"   # sets start, dem_options
 # Run a little past eps1 + W: snapshot a is the first step with eps1 >= e, b the
 # first with eps1 >= eps1(a) + W.
 until=$(awk -v e="$e" -v w="$w" 'BEGIN { printf "%.9g", e + 1.02 * w + 2e-5 }')

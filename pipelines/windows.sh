@@ -8,24 +8,15 @@
 # window.sh at the same stage (same resume, same target). The snapshots are temporary.
 # usage: windows.sh BIN SAMPLE CKPT_DIR STAGE_FILE W K OUT THREADS GRAD_OPTIONS [DEM OPTION]...
 set -euo pipefail
+# shellcheck source=pipelines/ckpt_lookup.sh
+. "$(dirname "$0")/ckpt_lookup.sh"   # ckpt_start
 bin=$1 sample=$2 ckdir=$3 e=$(cat "$4") w=$5 k=$6 out=$7 threads=$8 grad_options=$9
 shift 9
 case $k in ''|*[!0-9]*|0) echo "windows.sh: K must be a positive integer (got '$k')" >&2; exit 2 ;; esac
 mkdir -p "$(dirname "$out")"
 tmp=$(mktemp -d "$(dirname "$out")/.windows.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-ck=$(awk -v e="$e" '
-    /^#/ { if ($2 == "file") for (i = 2; i <= NF; i++) c[$i] = i - 1; next }
-    NF && $c["eps1"] <= e && (best == "" || $c["eps1"] > bestv) { best = $c["file"]; bestv = $c["eps1"] }
-    END { print best }' "$ckdir/index.txt")
-if [ -n "$ck" ]; then
-    case $ck in /*) ;; *) ck=$ckdir/$ck ;; esac
-    start=(--resume "$ck")
-    dem_options=()
-else
-    start=("$sample")
-    dem_options=("$@")
-fi
+ckpt_start "$ckdir" "$e" "$sample" "$@"   # sets start, dem_options
 # The targets: the first is the stage's eps1 as written (so window 1 is window.sh's).
 targets=$(awk -v e="$e" -v w="$w" -v k="$k" 'BEGIN { printf "%s", e; for (i = 1; i < k; i++) printf ",%.9g", e + i * w }')
 until=$(awk -v e="$e" -v w="$w" -v k="$k" 'BEGIN { printf "%.9g", e + (k + 0.02) * w + 2e-5 }')
