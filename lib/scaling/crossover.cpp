@@ -6,44 +6,19 @@
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "scaling/line_fit.hpp"
 
 namespace gran::scaling {
 
 namespace {
 
-struct LinearFit {
-    double a = 0, rho = 0, var_rho = 0, var_a = 0, chi2 = 0;
-};
-
-/// Weighted least squares of v = a + rho z with z = max(b - u, 0), for a fixed break b.
-LinearFit fit_at(const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& w,
-                 double b)
+/// Weighted least squares of v = a + rho z with z = max(b - u, 0), for a fixed break b
+/// (rho is the line's slope b).
+LineFit fit_at(const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& w, double b)
 {
-    double W = 0, Wz = 0, Wzz = 0, Wv = 0, Wzv = 0;
-    for (std::size_t k = 0; k < u.size(); ++k) {
-        const double z = std::max(b - u[k], 0.0);
-        W += w[k];
-        Wz += w[k] * z;
-        Wzz += w[k] * z * z;
-        Wv += w[k] * v[k];
-        Wzv += w[k] * z * v[k];
-    }
-    LinearFit f;
-    const double D = W * Wzz - Wz * Wz;
-    if (!(D > 0)) {
-        f.a = Wv / W;
-        f.chi2 = INFINITY;
-        return f;
-    }
-    f.rho = (W * Wzv - Wz * Wv) / D;
-    f.a = (Wzz * Wv - Wz * Wzv) / D;
-    f.var_rho = W / D;
-    f.var_a = Wzz / D;
-    for (std::size_t k = 0; k < u.size(); ++k) {
-        const double r = v[k] - f.a - f.rho * std::max(b - u[k], 0.0);
-        f.chi2 += w[k] * r * r;
-    }
-    return f;
+    std::vector<double> z(u.size());
+    for (std::size_t k = 0; k < u.size(); ++k) z[k] = std::max(b - u[k], 0.0);
+    return fit_line(z, v, w);
 }
 
 } // namespace
@@ -66,27 +41,32 @@ PowerLaw fit_power_law(const Curve& curve, const PowerLawRange& range, bool has_
     if (pts.size() < 3)
         throw Failure(name + ": a power-law fit needs at least 3 scales in range (got " + std::to_string(pts.size()) + ")");
     // Weighted least squares of v = c − rho u, u = ln L, v = ln y, weight 1 / (yerr / y)².
-    double W = 0, Wu = 0, Wuu = 0, Wv = 0, Wuv = 0;
+    std::vector<double> u, v, w;
+    u.reserve(pts.size()), v.reserve(pts.size()), w.reserve(pts.size());
     for (const auto& p : pts) {
         if (!(p.y > 0) || !(p.yerr > 0)) throw Failure(name + ": a power-law fit needs positive values and errors");
-        const double u = std::log(p.L), v = std::log(p.y), s = p.yerr / p.y, w = 1 / (s * s);
-        W += w, Wu += w * u, Wuu += w * u * u, Wv += w * v, Wuv += w * u * v;
+        const double s = p.yerr / p.y;
+        u.push_back(std::log(p.L));
+        v.push_back(std::log(p.y));
+        w.push_back(1 / (s * s));
     }
-    const double D = W * Wuu - Wu * Wu;
-    if (!(D > 0)) throw Failure(name + ": the scales in range do not span a range");
-    const double slope = (W * Wuv - Wu * Wv) / D, c = (Wuu * Wv - Wu * Wuv) / D;
+    const LineFit line = fit_line(u, v, w);
+    if (!line.ok) throw Failure(name + ": the scales in range do not span a range");
+    const double slope = line.b, c = line.a;
     PowerLaw f;
     f.npoints = pts.size();
     f.ndf = pts.size() - 2;
+    // chi2 from the residuals in units of their errors (the same sum as line.chi2, in the
+    // rounding gran-slope's output has always had).
     for (const auto& p : pts) {
         const double s = p.yerr / p.y, r = (std::log(p.y) - c - slope * std::log(p.L)) / s;
         f.chi2 += r * r;
     }
     const double scale = std::max(1.0, f.chi2 / static_cast<double>(f.ndf));
     f.rho = -slope;
-    f.rho_err = std::sqrt(W / D * scale);
+    f.rho_err = std::sqrt(line.var_b * scale);
     f.A = std::exp(c);
-    f.A_err = f.A * std::sqrt(Wuu / D * scale);
+    f.A_err = f.A * std::sqrt(line.var_a * scale);
     f.L_min = pts.front().L;
     f.L_max = pts.back().L;
     return f;
@@ -180,7 +160,7 @@ std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end,
         }
     }
     double b = f1 < f2 ? x1 : x2;
-    LinearFit fit = fit_at(u, v, w, b);
+    LineFit fit = fit_at(u, v, w, b);
     if (best_chi2 < fit.chi2) { // the refinement never does worse than the grid point
         b = b_lo + best * step;
         fit = fit_at(u, v, w, b);
@@ -215,8 +195,8 @@ std::optional<Crossover> try_fit_crossover(const Curve& curve, std::string* end,
     const double lo_b = crossing(-1), hi_b = crossing(+1);
     out.Lstar = std::exp(b);
     out.Lstar_err = (std::exp(hi_b) - std::exp(lo_b)) / 2;
-    out.rho = fit.rho;
-    out.rho_err = std::sqrt(fit.var_rho * scale);
+    out.rho = fit.b;
+    out.rho_err = std::sqrt(fit.var_b * scale);
     out.plateau = std::exp(fit.a);
     out.plateau_err = out.plateau * std::sqrt(fit.var_a * scale);
     const Onset on = plateau_onset(curve, out.plateau, out.plateau_err, onset_fraction);
