@@ -1,61 +1,17 @@
 // gran-collapse: exponents rho, nu (and ec) of the data collapse of curves at several eps1.
 #include <algorithm>
 #include <optional>
-#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
-#include "io/numbers.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
 #include "scaling/bayes.hpp"
 #include "scaling/bootstrap.hpp"
 #include "scaling/collapse.hpp"
-
-namespace {
-
-/// The profiles of --profile: per fitted parameter a block "# profile NAME", a header
-/// "# value quality chi2 rho nu ec", rows at 101 values evenly over the search box and 80
-/// over the optimum -+ 8 errors (the valley; chi2 = N (S - S_min)
-/// in units of 2 B, B the Birge factor squared: 1 and 4 are the one- and two-sigma levels;
-/// rows where nothing passes the overlap safeguard are left out), blocks separated by two
-/// blank lines (gnuplot's index).
-void write_profiles(std::ostream& out, const gran::scaling::CollapseProblem& problem,
-                    const gran::scaling::FitSettings& settings, const gran::scaling::FitResult& fit)
-{
-    const char* names[3] = {"rho", "nu", "ec"};
-    const double unit = 2 * fit.birge * fit.birge;
-    std::string text = "# quality_min " + gran::cli::format_number(fit.q.S) + " weight " +
-                       gran::cli::format_number(fit.q.weight) + " unit " + gran::cli::format_number(unit) + "\n";
-    for (int d = 0; d < (settings.fit_ec ? 3 : 2); ++d) {
-        if (d > 0) text += "\n\n";
-        text += std::string("# profile ") + names[d] + "\n# value quality chi2 rho nu ec\n";
-        const double lo[3] = {settings.rho_min, settings.nu_min, settings.ec_min},
-                     hi[3] = {settings.rho_max, settings.nu_max, settings.ec_max};
-        const double x0[3] = {fit.p.rho, fit.p.nu, fit.p.ec}, err[3] = {fit.err.rho, fit.err.nu, fit.err.ec};
-        std::vector<double> values;
-        for (int i = 0; i <= 100; ++i) values.push_back(lo[d] + (hi[d] - lo[d]) * i / 100);
-        for (int i = 0; i < 80; ++i) {
-            const double v = x0[d] + err[d] * 8 * (2 * (i + 0.5) / 80 - 1);
-            if (v > lo[d] && v < hi[d]) values.push_back(v);
-        }
-        for (const auto& r : gran::scaling::profile_scan(problem, settings, fit, d, values)) {
-            if (!r.ok) continue;
-            const double chi2 = std::max(fit.q.weight * (r.S - fit.q.S) / unit, 0.0);
-            for (double v : {r.value, r.S, chi2, r.p.rho, r.p.nu, r.p.ec}) {
-                gran::io::append_number(text, v);
-                text += ' ';
-            }
-            text.back() = '\n';
-        }
-    }
-    out << text;
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -228,7 +184,7 @@ int main(int argc, char** argv)
         // The profiles are computed before any output is written; all outputs are complete
         // before any is renamed into place.
         std::ostringstream profiles;
-        if (!profile.empty()) write_profiles(profiles, problem, settings, fit);
+        if (!profile.empty()) sc::write_profiles(profiles, problem, settings, fit);
         gran::io::Output out(output);
         sc::write_collapse_report(out.stream(), fit, fit_ec, meta);
         std::optional<gran::io::Output> c, pr;

@@ -917,4 +917,36 @@ void write_collapsed(std::ostream& out, const std::vector<CollapsedPoint>& point
     w.finish();
 }
 
+void write_profiles(std::ostream& out, const CollapseProblem& problem, const FitSettings& settings,
+                    const FitResult& fit)
+{
+    const char* names[3] = {"rho", "nu", "ec"};
+    const double unit = 2 * fit.birge * fit.birge;
+    std::string text = "# quality_min " + cli::format_number(fit.q.S) + " weight " +
+                       cli::format_number(fit.q.weight) + " unit " + cli::format_number(unit) + "\n";
+    for (int d = 0; d < (settings.fit_ec ? 3 : 2); ++d) {
+        if (d > 0) text += "\n\n";
+        text += std::string("# profile ") + names[d] + "\n# value quality chi2 rho nu ec\n";
+        const double lo[3] = {settings.rho_min, settings.nu_min, settings.ec_min},
+                     hi[3] = {settings.rho_max, settings.nu_max, settings.ec_max};
+        const double x0[3] = {fit.p.rho, fit.p.nu, fit.p.ec}, err[3] = {fit.err.rho, fit.err.nu, fit.err.ec};
+        std::vector<double> values;
+        for (int i = 0; i <= 100; ++i) values.push_back(lo[d] + (hi[d] - lo[d]) * i / 100);
+        for (int i = 0; i < 80; ++i) {
+            const double v = x0[d] + err[d] * 8 * (2 * (i + 0.5) / 80 - 1);
+            if (v > lo[d] && v < hi[d]) values.push_back(v);
+        }
+        for (const auto& r : profile_scan(problem, settings, fit, d, values)) {
+            if (!r.ok) continue;
+            const double chi2 = std::max(fit.q.weight * (r.S - fit.q.S) / unit, 0.0);
+            for (double v : {r.value, r.S, chi2, r.p.rho, r.p.nu, r.p.ec}) {
+                io::append_number(text, v);
+                text += ' ';
+            }
+            text.back() = '\n';
+        }
+    }
+    out << text;
+}
+
 } // namespace gran::scaling

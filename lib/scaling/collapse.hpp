@@ -232,4 +232,14 @@ void write_collapse_report(std::ostream& out, const FitResult& fit, bool fit_ec,
 /// "eps1 delta x y yerr used" table of collapsed_points.
 void write_collapsed(std::ostream& out, const std::vector<CollapsedPoint>& points);
 
+/// The profiles of gran-collapse --profile (profile_scan of each fitted parameter): a line
+/// "# quality_min S weight N unit U", then per fitted parameter a block "# profile NAME",
+/// a header "# value quality chi2 rho nu ec", rows at 101 values evenly over the search
+/// box and 80 over the optimum -+ 8 errors (the valley; chi2 = N (S - S_min) in units of
+/// U = 2 B², B the Birge factor: 1 and 4 are the one- and two-sigma levels; rows where
+/// nothing passes the overlap safeguard are left out), blocks separated by two blank
+/// lines (gnuplot's index). settings: resolved ranges.
+void write_profiles(std::ostream& out, const CollapseProblem& problem, const FitSettings& settings,
+                    const FitResult& fit);
+
 } // namespace gran::scaling

@@ -2,10 +2,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/cli.hpp"
 #include "core/random.hpp"
 #include "io/numbers.hpp"
 #include "io/table.hpp"
@@ -418,4 +421,74 @@ TEST_CASE("a profile that flattens beyond one sigma widens the error to the two-
     CHECK(r.err.ec >= (r.interval_hi[0].ec - r.interval_lo[0].ec) / 2);
     CHECK(f.ec <= r.interval_hi[1].ec);                // the truth inside the two-sigma interval
     CHECK(std::abs(r.p.ec - f.ec) <= 2 * r.err.ec); // and within two errors
+}
+
+TEST_CASE("the profiles of --profile: a block per fitted parameter, zero at the optimum, rising away from it",
+          "[scaling][collapse][profile]")
+{
+    SyntheticFamily f = family(0.5, 1.5, 0.05, shapes(0.5)[0].H);
+    f.rel_err = 0.03;
+    gran::Random noise(7);
+    CollapseProblem problem(make_family(f, &noise), {});
+    FitSettings s;
+    s.ec = 0.05;
+    const FitResult fit = fit_collapse(problem, s);
+    std::ostringstream text;
+    write_profiles(text, problem, s, fit);
+    std::istringstream in(text.str());
+    std::string line;
+    REQUIRE(std::getline(in, line));
+    CHECK(line.rfind("# quality_min ", 0) == 0);
+    const double unit = 2 * fit.birge * fit.birge;
+    CHECK(line.find(" unit " + gran::cli::format_number(unit)) != std::string::npos);
+    // Blocks: "# profile NAME", the header, rows "value quality chi2 rho nu ec".
+    struct Row { double value, S, chi2, p[3]; };
+    std::vector<std::string> names;
+    std::vector<std::vector<Row>> blocks;
+    int blank = 0;
+    while (std::getline(in, line)) {
+        if (line.empty()) { ++blank; continue; }
+        if (line.rfind("# profile ", 0) == 0) {
+            names.push_back(line.substr(10));
+            blocks.emplace_back();
+            continue;
+        }
+        if (line[0] == '#') { CHECK(line == "# value quality chi2 rho nu ec"); continue; }
+        Row r{};
+        std::istringstream row(line);
+        row >> r.value >> r.S >> r.chi2 >> r.p[0] >> r.p[1] >> r.p[2];
+        REQUIRE(row);
+        REQUIRE_FALSE(blocks.empty());
+        blocks.back().push_back(r);
+    }
+    CHECK(names == std::vector<std::string>{"rho", "nu"}); // ec is fixed: no block
+    CHECK(blank == 2);                                     // the blocks apart by two blank lines
+    const double best[2] = {fit.p.rho, fit.p.nu}, err[2] = {fit.err.rho, fit.err.nu};
+    const double lo[2] = {s.rho_min, s.nu_min}, hi[2] = {s.rho_max, s.nu_max};
+    for (int d = 0; d < 2; ++d) {
+        INFO(names[d] << " " << best[d] << " +- " << err[d]);
+        const auto& b = blocks[d];
+        REQUIRE(b.size() > 100); // the grid over the box and the points in the valley
+        const Row* min_row = &b.front();
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            if (i > 0) CHECK(b[i].value > b[i - 1].value);        // sorted by value
+            CHECK(b[i].value >= lo[d]);
+            CHECK(b[i].value <= hi[d]);
+            CHECK(b[i].p[d] == Approx(b[i].value).epsilon(1e-12)); // the profiled parameter held at the value
+            CHECK(b[i].p[2] == s.ec);
+            CHECK(b[i].chi2 >= 0);
+            CHECK(b[i].chi2 == Approx(std::max(fit.q.weight * (b[i].S - fit.q.S) / unit, 0.0)).margin(1e-9));
+            if (b[i].chi2 < min_row->chi2) min_row = &b[i];
+        }
+        // The profile's minimum is the fit's, and three errors away it has risen well past one sigma.
+        CHECK(min_row->chi2 < 0.1);
+        CHECK(std::abs(min_row->value - best[d]) < err[d]);
+        for (double side : {-1.0, 1.0}) {
+            const Row* far = nullptr;
+            for (const auto& r : b)
+                if (!far || std::abs(r.value - (best[d] + side * 3 * err[d])) < std::abs(far->value - (best[d] + side * 3 * err[d])))
+                    far = &r;
+            CHECK(far->chi2 > 2);
+        }
+    }
 }
