@@ -59,16 +59,29 @@ std::vector<std::string> value_names_of(const io::Table& t)
 
 } // namespace
 
-EnsembleMean ensemble_mean(const std::vector<io::Table>& tables)
+namespace {
+
+/// The tables' values side by side, level by level: the one accumulation behind the
+/// ensemble mean and the window spread.
+struct Aligned {
+    bool has_W = false;
+    std::vector<std::string> value_names;             ///< in the first table's order
+    std::vector<double> level;                        ///< ascending
+    std::vector<std::vector<double>> L, W;            ///< [level][table]
+    std::vector<std::vector<std::vector<double>>> x;  ///< [value][level][table]
+};
+
+/// Check every table against the first (the same value columns, W or not, the same
+/// levels; throws InputError naming the first table that disagrees) and align them.
+Aligned align_tables(const std::vector<io::Table>& tables)
 {
     if (tables.empty()) throw Failure("no table given");
     const io::Table& first = tables.front();
-    EnsembleMean m;
-    m.n = tables.size();
-    m.has_W = first.find_column("W").has_value();
-    m.value_names = value_names_of(first);
+    Aligned a;
+    a.has_W = first.find_column("W").has_value();
+    a.value_names = value_names_of(first);
     first.column("L");
-    if (m.value_names.empty())
+    if (a.value_names.empty())
         throw InputError(first.source, first.header_line, "no value column (expected e.g. div or shear)");
     const auto levels0 = level_rows(first);
 
@@ -78,18 +91,18 @@ EnsembleMean ensemble_mean(const std::vector<io::Table>& tables)
     for (std::size_t s = 0; s < tables.size(); ++s) {
         const io::Table& t = tables[s];
         auto names = value_names_of(t);
-        auto sorted = names, sorted0 = m.value_names;
+        auto sorted = names, sorted0 = a.value_names;
         std::sort(sorted.begin(), sorted.end());
         std::sort(sorted0.begin(), sorted0.end());
-        if (sorted != sorted0 || t.find_column("W").has_value() != m.has_W) {
-            std::string a, b;
-            for (const auto& c : first.columns) a += " " + c;
-            for (const auto& c : t.columns) b += " " + c;
+        if (sorted != sorted0 || t.find_column("W").has_value() != a.has_W) {
+            std::string x, y;
+            for (const auto& c : first.columns) x += " " + c;
+            for (const auto& c : t.columns) y += " " + c;
             throw InputError(t.source, t.header_line,
-                             "columns differ from those of " + display_name(first.source) + " (" + b.substr(1) +
-                                 " against " + a.substr(1) + ")");
+                             "columns differ from those of " + display_name(first.source) + " (" + y.substr(1) +
+                                 " against " + x.substr(1) + ")");
         }
-        for (const auto& v : m.value_names) cols[s].push_back(t.column(v));
+        for (const auto& v : a.value_names) cols[s].push_back(t.column(v));
         auto lv = level_rows(t);
         for (const auto& [level, r] : levels0)
             if (!lv.count(level))
@@ -105,33 +118,68 @@ EnsembleMean ensemble_mean(const std::vector<io::Table>& tables)
         }
     }
 
-    const double n = static_cast<double>(m.n);
-    auto mean_of = [&](auto value) {
-        double sum = 0;
-        for (std::size_t s = 0; s < tables.size(); ++s) sum += value(s);
-        return sum / n;
-    };
+    const std::size_t nl = levels0.size(), nv = a.value_names.size(), nt = tables.size();
+    a.L.assign(nl, std::vector<double>(nt));
+    if (a.has_W) a.W.assign(nl, std::vector<double>(nt));
+    a.x.assign(nv, std::vector<std::vector<double>>(nl, std::vector<double>(nt)));
     std::size_t k = 0;
-    m.mean.assign(m.value_names.size(), {});
-    m.err.assign(m.value_names.size(), {});
     for (const auto& [level, r0] : levels0) {
-        m.level.push_back(level);
-        m.L.push_back(mean_of([&](std::size_t s) { return tables[s].at(rows[s][k], tables[s].column("L")); }));
-        if (m.has_W)
-            m.W.push_back(mean_of([&](std::size_t s) { return tables[s].at(rows[s][k], tables[s].column("W")); }));
-        for (std::size_t v = 0; v < m.value_names.size(); ++v) {
-            auto x = [&](std::size_t s) { return tables[s].at(rows[s][k], cols[s][v]); };
-            const double mu = mean_of(x);
-            // Two passes: the mean first, then the squared deviations (no cancellation).
-            double ss = 0;
-            for (std::size_t s = 0; s < tables.size(); ++s) ss += (x(s) - mu) * (x(s) - mu);
-            m.mean[v].push_back(mu);
-            // One sample has no ensemble error: 0, which the collapse fits refuse as a weight.
-            m.err[v].push_back(m.n > 1 ? std::sqrt(ss / (n - 1) / n) : 0.0);
+        a.level.push_back(level);
+        for (std::size_t s = 0; s < nt; ++s) {
+            const io::Table& t = tables[s];
+            a.L[k][s] = t.at(rows[s][k], t.column("L"));
+            if (a.has_W) a.W[k][s] = t.at(rows[s][k], t.column("W"));
+            for (std::size_t v = 0; v < nv; ++v) a.x[v][k][s] = t.at(rows[s][k], cols[s][v]);
         }
         ++k;
     }
+    return a;
+}
+
+/// The mean of x[first, last) (their sum over their number) and the sum of the squared
+/// deviations from it (two passes: the mean first, then the deviations; no cancellation).
+struct Moments {
+    double mean = 0, ss = 0;
+};
+Moments moments(const std::vector<double>& x, std::size_t first, std::size_t last)
+{
+    Moments m;
+    double sum = 0;
+    for (std::size_t s = first; s < last; ++s) sum += x[s];
+    m.mean = sum / static_cast<double>(last - first);
+    for (std::size_t s = first; s < last; ++s) m.ss += (x[s] - m.mean) * (x[s] - m.mean);
     return m;
+}
+
+/// The ensemble mean of the aligned tables first .. last - 1.
+EnsembleMean mean_of(const Aligned& a, std::size_t first, std::size_t last)
+{
+    EnsembleMean m;
+    m.n = last - first;
+    m.has_W = a.has_W;
+    m.value_names = a.value_names;
+    m.level = a.level;
+    const double n = static_cast<double>(m.n);
+    m.mean.assign(m.value_names.size(), {});
+    m.err.assign(m.value_names.size(), {});
+    for (std::size_t k = 0; k < a.level.size(); ++k) {
+        m.L.push_back(moments(a.L[k], first, last).mean);
+        if (m.has_W) m.W.push_back(moments(a.W[k], first, last).mean);
+        for (std::size_t v = 0; v < m.value_names.size(); ++v) {
+            const Moments x = moments(a.x[v][k], first, last);
+            m.mean[v].push_back(x.mean);
+            // One sample has no ensemble error: 0, which the collapse fits refuse as a weight.
+            m.err[v].push_back(m.n > 1 ? std::sqrt(x.ss / (n - 1) / n) : 0.0);
+        }
+    }
+    return m;
+}
+
+} // namespace
+
+EnsembleMean ensemble_mean(const std::vector<io::Table>& tables)
+{
+    return mean_of(align_tables(tables), 0, tables.size());
 }
 
 namespace {
@@ -216,7 +264,8 @@ WindowSpread window_spread(const std::vector<io::Table>& tables, std::size_t win
     w.windows = windows;
     w.samples = tables.size() / windows;
     // The same checks as the ensemble mean (same columns and levels), over every table.
-    const EnsembleMean all = ensemble_mean(tables);
+    const Aligned a = align_tables(tables);
+    const EnsembleMean all = mean_of(a, 0, tables.size());
     w.value_names = all.value_names;
     w.level = all.level;
     w.L = all.L;
@@ -227,17 +276,11 @@ WindowSpread window_spread(const std::vector<io::Table>& tables, std::size_t win
         dev2(nv, std::vector<double>(nl, 0.0));
     const double K = static_cast<double>(windows);
     for (std::size_t s = 0; s < w.samples; ++s) {
-        const std::vector<io::Table> mine(tables.begin() + static_cast<std::ptrdiff_t>(s * windows),
-                                          tables.begin() + static_cast<std::ptrdiff_t>((s + 1) * windows));
-        const EnsembleMean m = ensemble_mean(mine);
-        // m's value columns in w's order (a table may order its columns differently).
-        std::vector<std::size_t> at(nv);
-        for (std::size_t v = 0; v < nv; ++v)
-            at[v] = static_cast<std::size_t>(
-                std::find(m.value_names.begin(), m.value_names.end(), w.value_names[v]) - m.value_names.begin());
+        const std::size_t first = s * windows, last = (s + 1) * windows;
+        const EnsembleMean m = mean_of(a, first, last);
         // The sample's table: level [W] L X..., the means over its windows.
         io::Table t;
-        t.source = mine.front().source;
+        t.source = tables[first].source;
         t.columns = {"level"};
         if (m.has_W) t.columns.push_back("W");
         t.columns.push_back("L");
@@ -246,29 +289,20 @@ WindowSpread window_spread(const std::vector<io::Table>& tables, std::size_t win
             t.values.push_back(m.level[k]);
             if (m.has_W) t.values.push_back(m.W[k]);
             t.values.push_back(m.L[k]);
-            for (std::size_t v = 0; v < nv; ++v) t.values.push_back(m.mean[at[v]][k]);
+            for (std::size_t v = 0; v < nv; ++v) t.values.push_back(m.mean[v][k]);
             t.row_line.push_back(k + 1);
         }
         t.header_line = 0;
         w.per_sample.push_back(std::move(t));
-        // Each window's values, in the order given.
+        // Each window's values, in the order given: their spread about the sample's mean.
         for (std::size_t v = 0; v < nv; ++v)
             for (std::size_t k = 0; k < nl; ++k) {
-                const double level = m.level[k];
-                std::vector<double> x;
-                for (const auto& tab : mine) {
-                    const std::size_t cl = tab.column("level"), cv = tab.column(w.value_names[v]);
-                    for (std::size_t r = 0; r < tab.rows(); ++r)
-                        if (tab.at(r, cl) == level) x.push_back(tab.at(r, cv));
-                }
-                const double mu = m.mean[at[v]][k];
-                double sq = 0, lg = 0;
-                for (std::size_t i = 0; i < x.size(); ++i) {
-                    sq += (x[i] - mu) * (x[i] - mu);
-                    if (i + 1 < x.size()) lg += (x[i] - mu) * (x[i + 1] - mu);
-                }
-                ss[v][k] += sq / (K - 1);
-                dev2[v][k] += sq;
+                const std::vector<double>& x = a.x[v][k];
+                const Moments mo = moments(x, first, last);
+                double lg = 0;
+                for (std::size_t i = first; i + 1 < last; ++i) lg += (x[i] - mo.mean) * (x[i + 1] - mo.mean);
+                ss[v][k] += mo.ss / (K - 1);
+                dev2[v][k] += mo.ss;
                 lag[v][k] += lg;
             }
     }

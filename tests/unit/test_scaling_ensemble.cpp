@@ -203,3 +203,41 @@ TEST_CASE("independent windows have a lag correlation near zero, a drift near on
     CHECK(a.wlag1[0][0] == Approx(-0.125).margin(0.12));
     CHECK(b.wlag1[0][0] > 0.5);
 }
+
+TEST_CASE("each sample's window average is the ensemble mean of its windows, whatever their column and row order",
+          "[scaling][ensemble][windows]")
+{
+    // Two samples of two windows, two levels; the second and third tables list their value
+    // columns and rows in another order.
+    std::vector<io::Table> tabs{
+        table("# level W L div shear\n0 8 8.1 1.5 7\n1 4 4.2 2.5 9\n", "a1"),
+        table("# level W L shear div\n1 4 4.4 8 3.25\n0 8 8.3 6 0.75\n", "a2"),
+        table("# level L shear W div\n0 8.2 2 8 4\n1 4.1 3 4 5\n", "b1"),
+        table("# level W L div shear\n0 8 8.4 5 2.5\n1 4 4.3 7 4\n", "b2"),
+    };
+    const WindowSpread w = window_spread(tabs, 2);
+    REQUIRE(w.value_names == std::vector<std::string>{"div", "shear"}); // the first table's order
+    REQUIRE(w.per_sample.size() == 2);
+    for (std::size_t s = 0; s < 2; ++s) {
+        const EnsembleMean m = ensemble_mean({tabs[2 * s], tabs[2 * s + 1]});
+        const io::Table& t = w.per_sample[s];
+        REQUIRE(t.columns == std::vector<std::string>{"level", "W", "L", "div", "shear"});
+        REQUIRE(t.rows() == 2);
+        for (std::size_t k = 0; k < 2; ++k) {
+            CHECK(t.at(k, 0) == m.level[k]);
+            CHECK(t.at(k, 1) == m.W[k]);
+            CHECK(t.at(k, 2) == m.L[k]);
+            for (std::size_t v = 0; v < 2; ++v) {
+                const std::size_t mv = m.value_names[v] == w.value_names[v] ? v : 1 - v;
+                CHECK(t.at(k, 3 + v) == m.mean[mv][k]);
+            }
+        }
+    }
+    // By hand: sample 1 div at level 0: 1.5, 0.75 (mean 1.125); sample 2: 4, 5 (mean 4.5);
+    // pooled variance ((0.375² · 2) + (0.5² · 2)) / 2 = 0.390625.
+    CHECK(w.per_sample[0].at(0, 3) == Approx(1.125));
+    CHECK(w.per_sample[1].at(0, 3) == Approx(4.5));
+    CHECK(w.per_sample[0].at(1, 4) == Approx(8.5)); // shear at level 1: 9, 8
+    CHECK(w.wsd[0][0] == Approx(std::sqrt(0.390625)));
+    CHECK(w.L[1] == Approx((4.2 + 4.4 + 4.1 + 4.3) / 4));
+}
