@@ -21,10 +21,10 @@ endif
 # pipelines/figures.mk's own lists (named pipe-... so an unknown study is refused
 # there); the script reads it and parses nothing of make's. One "KEY VALUE..." line each:
 #   out DIR, fig DIR, threads T   the study's folders and threads per DEM job
-#   pass1 TARGET N TODO        a pass-1 curve of N grains (the sample is prepared by the same
-#                              job); TODO 1 when it does not exist yet
-#   window TARGET N TODO       a window's triangle table that does not wait for the shear fit
-#   cswindow TARGET N TODO     a window at eps_cs (made by the final job)
+#   pass1 TARGET N todo        a pass-1 curve of N grains (the sample is prepared by the same
+#                              job); todo: 1 when it does not exist yet, else 0
+#   window TARGET N todo       a window's triangle table that does not wait for the shear fit
+#   cswindow TARGET N todo     a window at eps_cs (made by the final job)
 #   shared TARGET...           what every window needs first (the stages), made under a lock
 #   goal TARGET...             what the final job makes (figures; single-sample studies: the
 #                              windows and the figures that need no ensemble)

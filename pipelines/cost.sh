@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The estimated CPU time of what a study still needs (make pipe-cost), from the C++
 # cost model (lib/dem/plan: gran-prepare --plan, gran-biaxial --plan) and nothing else:
-# the jobs to do are read from standard input, one "KIND GRAINS TODO TOTAL" line per
+# the jobs to do are read from standard input, one "KIND GRAINS todo TOTAL" line per
 # kind and sample size (KIND prep, run: pass 1 to EPS, window: a window re-running the
-# strain WSTRAIN from its checkpoint).
+# strain WSTRAIN from its checkpoint; todo of the TOTAL jobs still to do).
 # usage: cost.sh NAME BIN "PREP_OPTIONS" "DEM_OPTIONS" D_MAX EPS WSTRAIN [RATE] < JOBS
 #   D_MAX, RATE: empty for the tools' defaults. Prints one line:
 #   NAME: estimated M CPU min (preparation a, pass 1 b, windows c; ...)

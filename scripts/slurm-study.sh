@@ -107,6 +107,7 @@ if [ "$status" = 0 ]; then
     "${mk[@]}" -q tools 2> /dev/null || "${mk[@]}" tools >&2 || die "building the tools failed"
 fi
 
+# The job list's lines "KIND TARGET N todo": pick KIND gives the targets still to make.
 pick() { awk -v k="$1" '$1 == k && $4 == 1 { print $2 }' <<< "$plan"; }
 total() { awk -v k="$1" '$1 == k { n++ } END { print n + 0 }' <<< "$plan"; }
 p1=$(pick pass1) win=$(pick window) csw=$(pick cswindow)
