@@ -71,7 +71,7 @@ s=$(date +%s)
     { tail -20 "$tmp/plain.log" >&2; bad "plain make figures failed"; exit 1; }
 ok "plain make -j2 figures SCALE=tiny: $(elapsed "$s") s"
 # The job list (mk/slurm.mk: pipe-slurm-plan, lines "KIND TARGET N todo"): 2 pass-1
-# curves, 22 windows and 6 windows at eps_cs, with todo 1 for a fresh folder (listing
+# curves, 26 windows and 6 windows at eps_cs, with todo 1 for a fresh folder (listing
 # writes nothing) and 0 once the plain run has made them all.
 plan_todo() { # plan_todo DIR: "pass1 windows cswindows todo-count"
     "${mk[@]}" -s pipe-slurm-plan PIPE_OUT="$1/out" PIPE_FIG="$1/fig" |
@@ -79,9 +79,9 @@ plan_todo() { # plan_todo DIR: "pass1 windows cswindows todo-count"
             END { print n["pass1"] + 0, n["window"] + 0, n["cswindow"] + 0, t + 0 }'
 }
 fresh=$(plan_todo "$tmp/fresh") done_=$(plan_todo "$tmp/plain")
-[ "$fresh" = "2 22 6 30" ] && [ "$done_" = "2 22 6 0" ] && [ ! -e "$tmp/fresh" ] &&
-    ok "the job list: 2 pass-1 curves, 22 + 6 windows, all todo in a fresh folder, none after the plain run" ||
-    bad "the job list (pass1 windows cswindows todo): fresh '$fresh' (expected '2 22 6 30'), after the plain run '$done_' (expected '2 22 6 0')"
+[ "$fresh" = "2 26 6 34" ] && [ "$done_" = "2 26 6 0" ] && [ ! -e "$tmp/fresh" ] &&
+    ok "the job list: 2 pass-1 curves, 26 + 6 windows, all todo in a fresh folder, none after the plain run" ||
+    bad "the job list (pass1 windows cswindows todo): fresh '$fresh' (expected '2 26 6 34'), after the plain run '$done_' (expected '2 26 6 0')"
 
 # Every table, triangle table and figure of a route against the plain run's, byte for
 # byte (checkpoints, logs and the Slurm lists are not results).
