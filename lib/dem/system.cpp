@@ -619,8 +619,9 @@ void System::advance()
     // Threads: all that were asked for, or whichever of one and all is faster right now
     // (dem/threads.hpp). The results do not depend on it.
     m_nt = m_threads.begin(size(), m_nt);
+    const std::int64_t rebuilds = m_list.rebuilds();
     std::visit([&](auto& integ) { step_with(integ); }, m_integ);
-    m_threads.end();
+    m_threads.end(m_list.rebuilds() == rebuilds); // a rebuild's step is not a sample of the step time
 }
 
 template <class Integ> void System::step_with(Integ& integ)

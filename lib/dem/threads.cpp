@@ -45,9 +45,11 @@ int StepThreads::begin(std::size_t grains, int previous)
     return nt;
 }
 
-void StepThreads::end()
+void StepThreads::end(bool timed)
 {
-    if (m_govern) m_gov.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count());
+    if (!m_govern) return;
+    if (!timed) m_gov.skip();
+    else m_gov.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count());
 }
 
 void ThreadGovernor::set_max(int t)
@@ -85,11 +87,12 @@ double ThreadGovernor::runqueue_wait_seconds()
     return ok ? 1e-9 * static_cast<double>(wait) : -1;
 }
 
-void ThreadGovernor::choose(int threads)
+void ThreadGovernor::choose(int threads, bool clear)
 {
     m_choice = threads;
-    // One thread won: the machine is busy, probe less often; all won: the base stretch.
-    m_period = threads == 1 ? std::min(2 * m_period, m_max_period) : m_base_period;
+    // One thread won clearly: the machine is busy, probe less often; narrowly: the same
+    // stretch again; all won: the base stretch.
+    m_period = threads > 1 ? m_base_period : clear ? std::min(2 * m_period, m_max_period) : m_period;
     m_phase = Phase::run;
     m_count = 0;
     m_time_max = 0;
@@ -134,7 +137,7 @@ void ThreadGovernor::record(double seconds)
         // against a 13-47 ms probe at N = 10 000), on an idle machine a few ms at most.
         if (seconds > m_time_one || m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1);
         else if (m_count == m_len) {
-            if (m_time_max >= margin * m_time_one) choose(1);
+            if (m_time_max >= margin * m_time_one) choose(1, m_time_max >= m_time_one);
             // A switch from one thread to all needs a second win in a row: beside busy
             // processes a 44-step probe is three or four scheduler slices, and all threads
             // win one by chance (then lose 1.1 to 2.5 times the time until the watchdog fires).

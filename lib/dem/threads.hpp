@@ -30,8 +30,10 @@ void set_adaptive_threads(bool on);
 /// ran before (a probe is a few scheduler slices long: beside busy processes all threads
 /// win one by chance), and while they run each window of probe - settle steps must stay
 /// faster than the one-thread probe, or the governor probes again at once. Each time one
-/// thread wins the stretch doubles (up to max_period), so the probes become rare while
-/// the machine stays busy. A one-thread probe during which the calling thread waited for
+/// thread wins clearly (all threads slower than one, or every core taken) the stretch
+/// doubles (up to max_period), so the probes become rare while the machine stays busy; a
+/// narrow loss (all threads faster, but not by 10 %) keeps it: on an idle machine that is
+/// a disturbed probe, and a doubled stretch would run thousands of steps on one thread. A one-thread probe during which the calling thread waited for
 /// a core more than a tenth of the time (every core is taken) is won by one thread
 /// without probing all: more threads there only wait too (see runqueue_wait_seconds).
 /// Pure bookkeeping: the caller times the steps.
@@ -68,6 +70,13 @@ public:
     bool probing_one() const { return m_phase == Phase::probe_one; }
     /// The wall time of the step just done with threads().
     void record(double seconds);
+    /// A step done with threads() whose time says nothing about the thread counts (it
+    /// rebuilt the neighbour list: a few ms at N = 10 000, serial in part, which in a
+    /// 44-step probe of all threads turned a win into a loss). Counted, not timed: the
+    /// current probe or watchdog window takes one more step.
+    void skip() { (threads() == 1 ? m_single : m_multi) += 1; ++m_skipped; }
+    /// Steps passed to skip() so far.
+    std::int64_t steps_skipped() const { return m_skipped; }
     /// Steps run on one thread / on max() threads so far (for reports and tests).
     std::int64_t steps_single() const { return m_single; }
     std::int64_t steps_multi() const { return m_multi; }
@@ -78,7 +87,7 @@ public:
 
 private:
     enum class Phase { probe_one, probe_max, run };
-    void choose(int threads);
+    void choose(int threads, bool clear = true);
     int m_probe, m_settle, m_base_period, m_max_period, m_period;
     int m_len = m_probe;        ///< steps of the current probe (see set_probe_time)
     double m_probe_time = 0;
@@ -86,7 +95,7 @@ private:
     Phase m_phase = Phase::probe_one;
     int m_count = 0, m_wins = 0;
     double m_time_one = 0, m_time_max = 0, m_time_max_all = 0;
-    std::int64_t m_single = 0, m_multi = 0, m_busy_probes = 0;
+    std::int64_t m_single = 0, m_multi = 0, m_busy_probes = 0, m_skipped = 0;
     WaitClock m_wait_clock;
     double m_wait_start = -1; ///< the wait clock when the one-thread probe's counted steps began
 };
@@ -94,13 +103,15 @@ private:
 /// The engine's use of its governor, around each time step: begin() gives the threads for
 /// the step (all that OpenMP may use; or, adaptive and at least parallel_min_grains grains,
 /// the governor's choice, with OpenMP's idle workers ended before a one-thread probe that
-/// follows steps on more threads), end() records the step's wall time.
+/// follows steps on more threads), end() records the step's wall time (or, for a step that
+/// rebuilt the neighbour list, only counts it: ThreadGovernor::skip).
 class StepThreads {
 public:
     StepThreads();
     /// grains: the system's size; previous: the threads its last parallel loops ran on.
     int begin(std::size_t grains, int previous);
-    void end();
+    /// timed: false for a step whose time is not that of an ordinary step (a rebuild).
+    void end(bool timed = true);
     const ThreadGovernor& governor() const { return m_gov; }
 
 private:

@@ -49,8 +49,36 @@ TEST_CASE("one win of all threads by chance does not switch to them", "[dem][thr
     feed(g, 10, 1.0, 0.5); // the one-thread probe again
     feed(g, 10, 1.0, 0.95); // all threads lose the second (0.95 is not 10 % faster)
     CHECK(g.threads() == 1);
-    CHECK(g.period() == 200); // one thread won: the stretch doubles
+    CHECK(g.period() == 100); // narrowly: the stretch stays
     CHECK(g.steps_multi() == 20);
+    feed(g, 100, 1.0, 0.95);
+    CHECK(g.threads() == 1); // the next probe
+    feed(g, 10, 1.0, 0.95);
+    feed(g, 10, 1.0, 1.05); // all threads slower than one: a clear loss
+    CHECK(g.threads() == 1);
+    CHECK(g.period() == 200); // the stretch doubles
+}
+
+TEST_CASE("steps that are not timed (rebuilds) neither win nor lose a probe", "[dem][threads]")
+{
+    ThreadGovernor g(10, 2, 100);
+    g.set_max(2);
+    feed(g, 10, 1.0, 0.5); // one thread: 8 counted seconds
+    feed(g, 5, 1.0, 0.5);
+    g.skip(); // a rebuild in the all-threads probe: timed, its 6 s would make all threads lose
+    CHECK(g.threads() == 2);
+    feed(g, 5, 1.0, 0.5); // the probe's 10 timed steps: 4 s against 8
+    CHECK(g.threads() == 1); // won once (the second win is needed from one thread)
+    CHECK(g.steps_multi() == 11);
+    CHECK(g.steps_skipped() == 1);
+    feed(g, 20, 1.0, 0.5);
+    REQUIRE(g.threads() == 2);
+    for (int k = 0; k < 50; ++k) { // running: a rebuild every 10 steps does not fire the watchdog
+        if (k % 10 == 9) g.skip();
+        else g.record(0.5);
+    }
+    CHECK(g.threads() == 2);
+    CHECK(g.steps_skipped() == 6);
 }
 
 TEST_CASE("on a busy machine the governor cuts the losing probe short and probes less often", "[dem][threads]")
@@ -84,12 +112,13 @@ TEST_CASE("while all threads run, a machine that gets busy sends the governor ba
     CHECK(g.threads() == 2);
     feed(g, 8, 1.0, 1.5); // one window slower than the one-thread probe (12 > 8)
     CHECK(g.threads() == 1); // probing again long before the stretch of 1000 ends
-    // and all threads must win by 10 %: 0.95 of one thread is not enough
+    // and all threads must win by 10 %: 0.95 of one thread is not enough (a narrow loss:
+    // the stretch stays)
     feed(g, 20, 1.0, 0.95);
     CHECK(g.threads() == 1);
-    // having lost, all threads must win twice again (after the doubled stretch of 2000)
-    CHECK(g.period() == 2000);
-    feed(g, 2000 + 20, 1.0, 0.5);
+    // having lost, all threads must win twice again (after the stretch of 1000)
+    CHECK(g.period() == 1000);
+    feed(g, 1000 + 20, 1.0, 0.5);
     CHECK(g.threads() == 1);
     feed(g, 20, 1.0, 0.5);
     CHECK(g.threads() == 2);
