@@ -298,6 +298,24 @@ inline void gather_pairs_avx(const Grain* G, const std::int32_t* PI, const std::
 #undef GRAN_FIELD4
 #endif
 
+/// The contact flags of a full group (values 0..3 as doubles) stored as bytes: with
+/// AVX-512 one vector conversion and one narrowing move (GCC had made it eight scalar
+/// conversions and a chain of shifts, 3.8 % of a one-thread step at N = 10 000); the
+/// conversion of a small integer is exact, so every body stores the same bytes.
+inline void store_flags(const double* fl, std::uint8_t* out)
+{
+#if GRAN_SHUFFLE_AVX512
+    typedef int v8si __attribute__((vector_size(32)));
+    typedef unsigned char v8qu __attribute__((vector_size(8)));
+    v8d f;
+    std::memcpy(&f, fl, sizeof f);
+    const v8qu b = __builtin_convertvector(__builtin_convertvector(f, v8si), v8qu);
+    std::memcpy(out, &b, sizeof b);
+#else
+    for (int l = 0; l < lanes; ++l) out[l] = static_cast<std::uint8_t>(fl[l]);
+#endif
+}
+
 /// The group of m <= lanes pairs (PI[l], PJ[l]), l < m, with their springs FT[l] and damping
 /// ETA[l], gathered into L: a full group by this build's widest body, a partial one (the
 /// last of a block) by the scalar body with padding lanes. The same bits from every body.

@@ -429,7 +429,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 for (int l = 0; l < lanes; ++l) nfx[l] = -ofx[l], nfy[l] = -ofy[l];
                 if (m == lanes) {
                     std::memcpy(FT + g, oft, sizeof oft);
-                    for (int l = 0; l < lanes; ++l) FLAG[g + l] = static_cast<std::uint8_t>(ofl[l]);
+                    store_flags(ofl, FLAG + g);
                 } else {
                     for (int l = 0; l < m; ++l) FT[g + l] = oft[l], FLAG[g + l] = static_cast<std::uint8_t>(ofl[l]);
                 }
@@ -513,8 +513,14 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                         TQ[c0 + l] = tq[l];
                     }
                 }
+                // Non-finite forces: a vector test of the chunk, the first such grain found only
+                // when there is one (the branch in the sum loop below had kept it scalar work).
+                int nonfinite = 0;
+                for (int l = 0; l < m; ++l) nonfinite |= !std::isfinite(fx[l] + fy[l] + t[l]);
+                if (nonfinite && bad < 0)
+                    for (int l = 0; l < m && bad < 0; ++l)
+                        if (!std::isfinite(fx[l] + fy[l] + t[l])) bad = static_cast<double>(c0 + l);
                 for (int l = 0; l < m; ++l) {
-                    if (!std::isfinite(fx[l] + fy[l] + t[l]) && bad < 0) bad = static_cast<double>(c0 + l);
                     kxx += tk_xx[l];
                     kyy += tk_yy[l];
                     kxy += tk_xy[l];
