@@ -205,7 +205,9 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
             for (int k = 0; k < 300; ++k) s.advance();
             return s;
         };
-        System a = run(1), b = run(2), c = run(2), d = run(3);
+        // 4 and 7 threads: shares of the pair loop smaller than a block, so that several
+        // threads' heads continue one block (compute_forces)
+        System a = run(1), b = run(2), c = run(2), d = run(3), e = run(4), f = run(7);
         omp_set_num_threads(saved);
         INFO(integrator_name(integ));
         CHECK(a.rebuilds() > 2); // the run exercised rebuilds, sorting and history transfer
@@ -213,6 +215,28 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
         CHECK(same_state(a, b));
         CHECK(same_state(b, c));
         CHECK(same_state(a, d));
+        CHECK(same_state(a, e));
+        CHECK(same_state(a, f));
+        for (const System* s : {&b, &d, &e, &f}) { // every sum of the pair loop
+            const Observables &x = a.observables(), &y = s->observables();
+            CHECK((x.sxx_c == y.sxx_c && x.syy_c == y.syy_c && x.sxy_c == y.sxy_c && x.elastic == y.elastic &&
+                   x.sum_fn == y.sum_fn && x.contacts == y.contacts && x.sliding == y.sliding &&
+                   x.sum_unbalanced == y.sum_unbalanced && x.ke == y.ke));
+        }
+    }
+    { // several blocks of 2 048 pairs, each continued by the next thread's head
+        const int saved = omp_get_max_threads();
+        auto run = [&](int threads) {
+            omp_set_num_threads(threads);
+            System s = driven(Integrator::gear, 14000);
+            for (int k = 0; k < 60; ++k) s.advance();
+            return s;
+        };
+        System a = run(1), b = run(3);
+        omp_set_num_threads(saved);
+        CHECK(a.pair_i().size() > 2048); // two blocks at least: with 3 threads, two of them continued by heads
+        CHECK(same_state(a, b));
+        CHECK((a.observables().sxy_c == b.observables().sxy_c && a.observables().elastic == b.observables().elastic));
     }
     set_adaptive_threads(true);
 }
