@@ -21,6 +21,14 @@ if [ ! -f "$sample" ]; then
     echo "bench-lammps: preparing $n grains" >&2
     "$bin/gran-prepare" -n "$n" --seed 1 -q --tol-stress 1e-2 --tol-ke 1e-6 --tol-force 1e-2 -o "$sample"
 fi
+# The widest of lib/dem/layout.hpp's bodies that the release build (-march=native) takes.
+isa_path() {
+    local m
+    m=$(${CXX:-g++} -march=native -dM -E -x c++ /dev/null 2>/dev/null)
+    if grep -q '__AVX512F__' <<<"$m"; then echo AVX-512
+    elif grep -q '__AVX__' <<<"$m"; then echo AVX
+    else echo scalar; fi
+}
 sps=8.5e-9
 # The time step gran-biaxial uses at the method's strain per step (from the curve's metadata).
 dt=$("$bin/gran-biaxial" "$sample" --until 0 --curve - --strain-per-step $sps -q | awk '$2 == "dt" { print $3 }')
@@ -97,6 +105,7 @@ version=$(sed -n 's/^Large-scale.*Simulator - //p' <<<"$help")
     echo "#   pair gran/hooke/history (gamma_n $gamma_n), neighbor 0.1 bin, fix nve/sphere disc + enforce2d;"
     echo "#   two processes: mpirun -np 2 --bind-to none --mca mpi_yield_when_idle 1"
     echo "# gran: $("$bin/gran-biaxial" --version | head -1), built with the Makefile's release flags"
+    echo "# machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores; the build's widest path: $(isa_path)"
     echo "# code threads steps seconds particle_steps_per_s"
 } > "$tmp"
 declare -A rate
