@@ -205,8 +205,8 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
             for (int k = 0; k < 300; ++k) s.advance();
             return s;
         };
-        // 4 and 7 threads: shares of the pair loop smaller than a block, so that several
-        // threads' heads continue one block (compute_forces)
+        // 4 and 7 threads: more threads than blocks of pairs (a scheduling of the pair loop
+        // finer than its blocks must keep each block's sums in order)
         System a = run(1), b = run(2), c = run(2), d = run(3), e = run(4), f = run(7);
         omp_set_num_threads(saved);
         INFO(integrator_name(integ));
@@ -224,7 +224,7 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
                    x.sum_unbalanced == y.sum_unbalanced && x.ke == y.ke));
         }
     }
-    { // several blocks of 2 048 pairs, each continued by the next thread's head
+    { // several blocks of pairs on 3 threads
         const int saved = omp_get_max_threads();
         auto run = [&](int threads) {
             omp_set_num_threads(threads);
@@ -234,7 +234,7 @@ TEST_CASE("results are bit-identical from run to run and for any number of threa
         };
         System a = run(1), b = run(3);
         omp_set_num_threads(saved);
-        CHECK(a.pair_i().size() > 2048); // two blocks at least: with 3 threads, two of them continued by heads
+        CHECK(a.pair_i().size() > 2048); // more than one block of pairs, whatever the block size
         CHECK(same_state(a, b));
         CHECK((a.observables().sxy_c == b.observables().sxy_c && a.observables().elastic == b.observables().elastic));
     }
