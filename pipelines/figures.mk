@@ -425,9 +425,10 @@ $(P_F)/summary.txt: $(call p_deps,$(P_SUMMARY_IN)) pipelines/summary.sh pipeline
 # other number of their summary is the scale's own. lmin2: points from L = 2 D_max
 # on; norm-mesh: each curve divided by its mesh value first (the collapse's former
 # default: the raw means are the default now, so a no-normalisation variant would be
-# the baseline itself); quadratic: gran-collapse --local-fit quadratic.
-P_FITS := lmin2 norm-mesh quadratic
-p_fit_opts = $(if $(filter lmin2,$1),--l-min $$$$(awk '{ print 2 * $$$$1 }' $(P_O)/dmax.txt),$(if $(filter norm-mesh,$1),--normalize mesh,--local-fit quadratic))
+# the baseline itself); line: gran-collapse --local-fit line (straight interpolants
+# between the points instead of cubic Hermite ones; 'quadratic' is the cubic default).
+P_FITS := lmin2 norm-mesh line
+p_fit_opts = $(if $(filter lmin2,$1),--l-min $$$$(awk '{ print 2 * $$$$1 }' $(P_O)/dmax.txt),$(if $(filter norm-mesh,$1),--normalize mesh,--local-fit line))
 define p_fit
 $(P_O)/fits/$1/div.txt: $(call p_deps,$(P_O)/div/long.txt $(P_O)/stages/cv $(P_O)/dmax.txt) | $(call P_T,collapse)
 	@mkdir -p $$(@D)

@@ -300,7 +300,7 @@ want300=$(awk -v d="$(cat "$tmp/out/dmax.txt")" '$1 == "cell" { c += sqrt($2 * $
 "${st[@]}" -j2 systematics SYS_VARIANTS="window_1e-5" > "$tmp/s6" 2>&1 || { tail -5 "$tmp/s6" >&2; bad "make systematics failed"; }
 rows=$(awk '/^#/ || NF == 0 { next } { print $1 }' "$tmp/systematics.txt" | paste -sd' ')
 same_ecv=$(awk '!/^#/ && NF { print $2 }' "$tmp/systematics.txt" | sort -u | wc -l)
-[ "$rows" = "baseline window_1e-5 fit_lmin2 fit_norm-mesh fit_quadratic window_1e-5 fit_lmin2 fit_norm-mesh fit_quadratic" ] &&
+[ "$rows" = "baseline window_1e-5 fit_lmin2 fit_norm-mesh fit_line window_1e-5 fit_lmin2 fit_norm-mesh fit_line" ] &&
     ! grep -q -e "window.sh" -e "pass1.sh" "$tmp/s6" && [ -s "$tmp/figroot/systematics/systematics.png" ] &&
     ok "make systematics: one row per variant, the shifts, the figure, no DEM run" ||
     bad "make systematics: rows '$rows'"
