@@ -243,12 +243,14 @@ EOF
 # '<!-- end generated: NAME -->', a template with {key} placeholders filled from a summary:
 # NAME gallery: scripts/results-doc.captions from figures/quick/summary.txt; NAME answer
 # (issue 26's reading of the study): scripts/results-doc.answer from figures/paper/summary.txt
-# and figures/paper-keep/summary.txt (its keys as keep.KEY).
+# and figures/paper-keep/summary.txt (its keys as keep.KEY), with the inertial sweep's
+# settings (figures/sweep-inertial/summary.txt, keys inertial.VALUE.KEY).
 block() {
     case $1 in
     gallery) "${AWK[@]}" -v mode=captions "$CAPTIONS" "$FIG/quick/summary.txt" ;;
     answer) # the paper study's keys, and the rattlers-kept study's as keep.KEY
-        { cat "$FIG/paper/summary.txt"; awk '!/^#/ && NF { $1 = "keep." $1 } { print }' "$FIG/paper-keep/summary.txt"; } |
+        { cat "$FIG/paper/summary.txt"; awk '!/^#/ && NF { $1 = "keep." $1 } { print }' "$FIG/paper-keep/summary.txt"
+          awk '!/^#/ && NF { print "inertial." $1 "." $2, $3, $4, $5 }' "$FIG/sweep-inertial/summary.txt"; } |
             "${AWK[@]}" -v mode=captions "$here/results-doc.answer" - ;;
     *) echo "results-doc.sh: README: unknown generated block '$1'" >&2; return 1 ;;
     esac
