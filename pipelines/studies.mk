@@ -115,6 +115,11 @@ S_SWEEP := $(foreach v,$(VALUES),$(call s_name,$(PARAM),$v))
 S_RUN += $(S_SWEEP)
 S_SWEEP_DIR := $(FIG_ROOT)/sweep-$(PARAM)
 sweep: $(S_SWEEP_DIR)/sweep.png $(S_SWEEP_DIR)/sweep.pdf
+# A summary collected for other settings than VALUES is collected again.
+S_SWEEP_NOW := $(if $(wildcard $(S_SWEEP_DIR)/summary.txt),$(shell awk '!/^\#/ && NF && !s[$$1]++ { print $$1 }' $(S_SWEEP_DIR)/summary.txt))
+ifneq ($(strip $(S_SWEEP_NOW)),$(strip $(VALUES)))
+$(S_SWEEP_DIR)/summary.txt: pipe-force
+endif
 $(S_SWEEP_DIR)/summary.txt: $(foreach s,$(S_SWEEP),$(call s_summary,$s)) pipelines/study.sh
 	bash pipelines/study.sh collect $@ '$(VALUES)' $(foreach s,$(S_SWEEP),$(call s_summary,$s))
 $(S_SWEEP_DIR)/sweep.png $(S_SWEEP_DIR)/sweep.pdf &: $(S_SWEEP_DIR)/summary.txt pipelines/sweep.gp pipelines/common.gp
@@ -128,6 +133,10 @@ $(call s_settings,n,$(FSS_SIZES))
 S_FSS := $(foreach v,$(FSS_SIZES),$(call s_name,n,$v))
 S_RUN += $(S_FSS)
 fss: $(FIG_ROOT)/fss/fss.png $(FIG_ROOT)/fss/fss.pdf
+S_FSS_NOW := $(if $(wildcard $(FIG_ROOT)/fss/summary.txt),$(shell awk '!/^\#/ && NF && !s[$$1]++ { print $$1 }' $(FIG_ROOT)/fss/summary.txt))
+ifneq ($(strip $(S_FSS_NOW)),$(strip $(FSS_SIZES)))
+$(FIG_ROOT)/fss/summary.txt: pipe-force
+endif
 # Each size's cell edge in D_max (from its samples' metadata) joins its summary.
 $(FIG_ROOT)/fss/summary.txt: $(foreach s,$(S_FSS),$(call s_summary,$s)) pipelines/study.sh
 	bash pipelines/study.sh collect $@ '$(FSS_SIZES)' $(foreach s,$(S_FSS),$(call s_summary,$s))
