@@ -140,7 +140,7 @@ endif
 # Each size's cell edge in D_max (from its samples' metadata) joins its summary.
 $(FIG_ROOT)/fss/summary.txt: $(foreach s,$(S_FSS),$(call s_summary,$s)) pipelines/study.sh
 	bash pipelines/study.sh collect $@ '$(FSS_SIZES)' $(foreach s,$(S_FSS),$(call s_summary,$s))
-	bash pipelines/study.sh cells $@ $(OUT_ROOT) $(S_FSS)
+	bash pipelines/study.sh cells $@ $(OUT_ROOT) $(P_SAMPLE_DIR) $(S_FSS)
 $(FIG_ROOT)/fss/fss.png $(FIG_ROOT)/fss/fss.pdf &: $(FIG_ROOT)/fss/summary.txt pipelines/fss.gp pipelines/common.gp
 	bash pipelines/study.sh plot fss $(FIG_ROOT)/fss n $(OUT_ROOT) \
 	    'finite-size study on the $(P_NAME) scale: one ensemble per size, $(FSS_SIZES) grains'

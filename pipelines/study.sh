@@ -2,7 +2,7 @@
 # The tables and figures of the studies over scales (pipelines/studies.mk).
 #   study.sh collect OUT 'SETTING...' SUMMARY...   one long table of every summary:
 #                                                  '# setting key value err kind'
-#   study.sh cells TABLE OUT_ROOT SCALE...         add each scale's cell edge in D_max
+#   study.sh cells TABLE OUT_ROOT BASE_SAMPLES SCALE...  add each scale's cell edge in D_max (BASE_SAMPLES: the base's sample folder, for a scale without its own)
 #                                                  (key cell_over_Dmax, mean over samples)
 #   study.sh wide TABLE OUT BASE                   bench/results/systematics.txt: one row per
 #                                                  variant, and each variant's shifts from the
@@ -32,14 +32,16 @@ collect)
     mv "$out.tmp" "$out"
     ;;
 cells)
-    table=$1 root=$2
-    shift 2
+    table=$1 root=$2 base_samples=$3
+    shift 3
     for s in "$@"; do
+        # A setting's own samples, or the base's (which may be another study's folder:
+        # only its ensemble samples sNN, of the size of the first, count).
         dir=$root/$s/samples
-        [ -d "$dir" ] || dir=$root/${s%%_*}/samples
-        n=$(awk '$1 == "n" { print $2; exit }' "$(ls "$dir"/*.info | head -1)")
-        awk -v n="$n" -v d="$(cat "$root/$s/dmax.txt")" '$1 == "cell" { c += sqrt($2 * $3); k++ }
-            END { printf "%s cell_over_Dmax %.6g %.3g none\n", n, c / k / d, 0 }' "$dir"/*.info
+        [ -d "$dir" ] || dir=$base_samples
+        n=$(awk '$1 == "n" { print $2; exit }' "$(ls "$dir"/s*.info | head -1)")
+        awk -v n="$n" -v d="$(cat "$root/$s/dmax.txt")" '$1 == "n" { same = ($2 == n) } $1 == "cell" && same { c += sqrt($2 * $3); k++ }
+            END { printf "%s cell_over_Dmax %.6g %.3g none\n", n, c / k / d, 0 }' "$dir"/s*.info
     done > "$table.cells"
     cat "$table.cells" >> "$table"
     rm -f "$table.cells"
