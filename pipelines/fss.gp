@@ -1,6 +1,6 @@
 # make fss: the lengths and the exponents against the cell edge L / D_max, one point
-# per system size (a tick at each), with their errors (an unconstrained exponent: no bar, ringed by an
-# open circle).
+# per system size (a tick at each), with their errors (an exponent that is not a
+# measurement, a rejected fit, a bound or unconstrained: no bar, ringed by an open circle).
 set multiplot layout 2, 2 title title font ',11'
 stats dir.'/cell_over_Dmax.dat' u 1 nooutput
 set logscale x
@@ -30,7 +30,7 @@ plot d.'rho_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t
      d.'rho_s.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#2166ac' notitle
 set ylabel 'ν'
 set key top center   # the top left holds the smallest size's ν_s
-set label 1 'ringed: unconstrained' at graph 0.98, graph 0.06 right font ',9'
+set label 1 'ringed: not a measurement (a rejected fit, a bound or unconstrained)' at graph 0.98, graph 0.06 right font ',8'
 plot d.'nu_v.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 7 lc rgb '#b2182b' t 'ν_v', \
      d.'nu_v.dat' u 1:($3 < 0 ? $2 : NaN) w p pt 6 ps 2 lc rgb '#b2182b' notitle, \
      d.'nu_s.dat' u 1:2:($3 < 0 ? 0 : $3) w yerrorlines pt 5 lc rgb '#2166ac' t 'ν_s', \
