@@ -25,6 +25,16 @@ inline void append_number(std::string& s, std::int64_t v)
     auto r = std::to_chars(buf, buf + sizeof buf, v);
     s.append(buf, r.ptr);
 }
+/// Append one "NAME VALUE ERR" row of a '# param value err' table.
+inline void append_param_row(std::string& s, const char* name, double v, double e)
+{
+    s += name;
+    s += ' ';
+    append_number(s, v);
+    s += ' ';
+    append_number(s, e);
+    s += '\n';
+}
 inline std::string to_text(double v)
 {
     std::string s;

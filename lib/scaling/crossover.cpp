@@ -294,14 +294,7 @@ void write_saturation(std::ostream& out, const Saturation& s)
     std::string text;
     if (!s.saturated_from) text += "# saturated none\n";
     text += "# param value err\n";
-    auto row = [&](const char* name, double v, double e) {
-        text += name;
-        text += ' ';
-        io::append_number(text, v);
-        text += ' ';
-        io::append_number(text, e);
-        text += '\n';
-    };
+    auto row = [&](const char* name, double v, double e) { io::append_param_row(text, name, v, e); };
     row("Lsat", s.Lsat, s.Lsat_err);
     if (s.Lsat_onset) row("Lsat_onset", *s.Lsat_onset, *s.Lsat_onset_err);
     row("max_eps", s.max_eps, 0);

@@ -105,14 +105,7 @@ void write_slope(std::ostream& out, const SlopeResult& r)
     text += "# eps1 ";
     io::append_number(text, r.eps1);
     text += "\n# param value err\n";
-    auto row = [&](const char* name, double v, double e) {
-        text += name;
-        text += ' ';
-        io::append_number(text, v);
-        text += ' ';
-        io::append_number(text, e);
-        text += '\n';
-    };
+    auto row = [&](const char* name, double v, double e) { io::append_param_row(text, name, v, e); };
     const PowerLaw& f = r.fit;
     row("rho", f.rho, r.boot_err ? *r.boot_err : f.rho_err);
     row("A", f.A, r.boot_A_err ? *r.boot_A_err : f.A_err);
