@@ -456,9 +456,24 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
     auto last = t0;
     const std::int64_t step_begin = sys.step;
     const double eps_begin = eps1();
+    // Whether a step ending at strain e is followed by a read of the grains: a snapshot, a
+    // checkpoint (periodic, on a signal, at the end). The other steps let their grain pass
+    // predict the next one (System::advance); the curve's rows need only the observables.
+    auto grains_read_after = [&](const System&) {
+        const double e = eps1();
+        if (e >= out.until || (stop && *stop)) return true;
+        if (out.checkpoint_every > 0 && e >= static_cast<double>(next_ckpt) * out.checkpoint_every) return true;
+        for (std::size_t k = 0; k < st.targets.size(); ++k) {
+            const SnapTarget& t = st.targets[k];
+            if (active[k] && ((!t.a_done && e >= t.value) || (t.a_done && !t.b_done && e >= t.eps1_a + out.window)))
+                return true;
+        }
+        return false;
+    };
+    const StepObserver observer = grains_read_after;
     try {
         while (eps1() < out.until) {
-            sys.advance();
+            sys.advance(observer);
             const double e = eps1();
             if (e >= static_cast<double>(next_curve) * out.curve_every) {
                 auto r = row();
@@ -480,7 +495,7 @@ void BiaxialRun::run(const BiaxialOutputs& out, const std::function<void(const s
                 checkpoint_now();
                 next_ckpt = next_multiple(e, out.checkpoint_every);
             }
-            if (stop && *stop) {
+            if (stop && *stop && !sys.ahead()) { // (ahead: the next step is observed, then this branch)
                 const int sig = *stop;
                 checkpoint_now();
                 throw Interrupted(sig, "interrupted at step " + std::to_string(sys.step) + " (eps1 " + io::to_text(e) + ")" +

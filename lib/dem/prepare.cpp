@@ -122,8 +122,11 @@ void prepare_md(System& s, const PrepareOptions& o, double dmean, PrepareResult&
     Throttle throttle;
     double serr = 0, ke_ratio = 0, f_ratio = 0;
     std::int64_t steps = 0;
+    // The grains are read only after a step that checks the criteria (the last one is such a
+    // step): the others predict the next step in their grain pass (System::advance).
+    const StepObserver checks_next = [&](const System&) { return (steps + 1) % o.check_every == 0; };
     for (;;) {
-        s.advance();
+        s.advance(checks_next);
         ++steps;
         if (stop && *stop) throw Interrupted(*stop, "interrupted at preparation step " + std::to_string(steps));
         if (steps % o.check_every) continue;

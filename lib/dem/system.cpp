@@ -7,6 +7,7 @@
 #include <cstring>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "dem/layout.hpp"
@@ -100,6 +101,7 @@ void System::load(const io::Configuration& c)
     for (auto* v : {&zero.ax, &zero.ay, &zero.aw, &zero.jx, &zero.jy, &zero.jw}) v->assign(n, 0.0);
     use_integrator(std::move(zero));
     m_list = NeighbourList{};
+    m_ahead = false;
     m_nt = omp_get_max_threads();
     rebuild();
     initial_forces();
@@ -107,6 +109,7 @@ void System::load(const io::Configuration& c)
 
 io::Configuration System::configuration() const
 {
+    settled("configuration()");
     io::Configuration c;
     const std::size_t n = size();
     c.has_images = true;
@@ -147,6 +150,7 @@ io::Configuration System::configuration() const
 
 void System::momentum(double& px, double& py) const
 {
+    settled("momentum()");
     px = py = 0;
     for (const Grain& g : m_g) {
         px += g.vx / g.inv_m;
@@ -158,6 +162,7 @@ int System::threads_last_step() const { return size() >= parallel_min_grains ? m
 
 void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
 {
+    settled("set_inverse_mass()");
     m_g[i].inv_m = inv_m;
     m_g[i].inv_I = inv_I;
     m_mass[i] = 1.0 / inv_m;
@@ -167,6 +172,7 @@ void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
 
 SystemArrays System::save_arrays() const
 {
+    settled("save_arrays()");
     SystemArrays s;
     const std::size_t n = size();
     s.id = m_id;
@@ -210,9 +216,16 @@ void System::restore_arrays(SystemArrays&& s)
         g.sx = s.sx[i]; g.sy = s.sy[i]; g.vx = s.vx[i]; g.vy = s.vy[i]; g.w = s.w[i];
     }
     use_integrator(std::move(s.d));
+    m_ahead = false;
     m_list.restore(m_g, std::move(s.pi), std::move(s.pj), std::move(s.pft), std::move(s.bsx), std::move(s.bsy),
                    s.build_Lx, s.build_Ly, s.rebuilds);
     pairs_changed();
+}
+
+void System::throw_ahead(const char* what) const
+{
+    throw std::logic_error(std::string("System::") + what +
+                           ": the grains hold the next step's prediction (advance() was told they are not read)");
 }
 
 void System::fail_instability(const std::string& what) const
@@ -225,6 +238,12 @@ void System::fail_instability(const std::string& what) const
 
 void System::rebuild()
 {
+    settled("rebuild()");
+    rebuild_at(cx.L, cy.L);
+}
+
+void System::rebuild_at(double Lx, double Ly)
+{
     const std::size_t n = size();
     // Wrap reduced positions into [0, 1), counting images.
     for (std::size_t i = 0; i < n; ++i) {
@@ -236,7 +255,7 @@ void System::rebuild()
         if (f != 0) { g.sy -= f; m_imy[i] += static_cast<std::int32_t>(f); }
         if (g.sy >= 1) { g.sy -= 1; m_imy[i] += 1; }
     }
-    m_list.rebuild(m_g, cx.L, cy.L, m_p.skin, m_p.sort, m_nt, [&](const std::vector<std::int32_t>& order) {
+    m_list.rebuild(m_g, Lx, Ly, m_p.skin, m_p.sort, m_nt, [&](const std::vector<std::int32_t>& order) {
         std::vector<std::int64_t> tl;
         std::vector<std::int32_t> ti;
         std::vector<Grain> tg;
@@ -285,6 +304,7 @@ void System::refresh_damping()
 
 void System::refresh_net_forces() const
 {
+    settled("force_x()");
     if (!m_net_stale) return;
     // The sums of the per-grain pass, in its order: the same bits.
     const std::size_t n = size();
@@ -303,6 +323,7 @@ void System::refresh_net_forces() const
 
 std::vector<double> System::pair_fx() const
 {
+    settled("pair_fx()");
     std::vector<double> f(m_list.size());
     for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incx[m_list.slot_i()[k]];
     return f;
@@ -310,6 +331,7 @@ std::vector<double> System::pair_fx() const
 
 std::vector<double> System::pair_fy() const
 {
+    settled("pair_fy()");
     std::vector<double> f(m_list.size());
     for (std::size_t k = 0; k < f.size(); ++k) f[k] = m_incy[m_list.slot_i()[k]];
     return f;
@@ -317,6 +339,7 @@ std::vector<double> System::pair_fy() const
 
 double System::mean_pair_damping_rate() const
 {
+    settled("mean_pair_damping_rate()");
     // A serial sum in pair order: the same value for any thread count.
     double sum = 0;
     std::size_t count = 0;
@@ -329,13 +352,16 @@ double System::mean_pair_damping_rate() const
     return count ? sum / static_cast<double>(count) : std::nan("");
 }
 
-void System::check_rebuild(double max_disp2)
+bool System::check_rebuild(double max_disp2, double Lx, double Ly)
 {
-    if (m_list.stale(max_disp2, cx.L, cy.L, m_p.skin)) rebuild();
+    if (!m_list.stale(max_disp2, Lx, Ly, m_p.skin)) return false;
+    rebuild_at(Lx, Ly);
+    return true;
 }
 
 void System::refresh_forces()
 {
+    settled("refresh_forces()");
     // The largest displacement since the build (a max: the same for any thread count).
     const double Lx = cx.L, Ly = cy.L;
     double max_disp2 = 0;
@@ -343,21 +369,103 @@ void System::refresh_forces()
         const double ux = (m_g[i].sx - m_list.build_x()[i]) * Lx, uy = (m_g[i].sy - m_list.build_y()[i]) * Ly;
         max_disp2 = std::max(max_disp2, ux * ux + uy * uy);
     }
-    check_rebuild(max_disp2);
+    check_rebuild(max_disp2, Lx, Ly);
     initial_forces();
 }
 
 // ------------------------------------------------------------------ forces
 
-template <class Corr> void System::compute_forces(bool advance_history, Corr&& corr)
+namespace {
+
+/// The cell edge's law before the force evaluation of the step that ends with `steps_after`
+/// steps done: the protocol's schedule, the integrator's predictor (cell mass) or the
+/// overdamped control on the last stress.
+template <class Integ> void predict_axis(CellAxis& c, double sigma, std::int64_t steps_after, const StepConstants& k)
 {
+    switch (c.mode) {
+    case CellAxis::Mode::fixed: break;
+    case CellAxis::Mode::strain_rate:
+        // Exact schedule from the step counter: no accumulated rounding, restart-safe.
+        c.L = c.L_ref * (1.0 - (c.e0 + static_cast<double>(steps_after - c.step0) * c.de));
+        c.L1 = -c.L_ref * c.de / k.dt;
+        break;
+    case CellAxis::Mode::stress_mass: Integ::predict_edge({c.L, c.L1, c.L2, c.L3}, k); break;
+    case CellAxis::Mode::stress_rate: {
+        double e = (c.target - sigma) / c.target;
+        e = std::clamp(e, -1.0, 1.0);
+        c.L1 = -c.gain * c.L * e;
+        c.L += k.dt * c.L1;
+        break;
+    }
+    }
+}
+
+/// The cell-mass edge's corrector: M L'' = L_other (sigma - target), the stress on the face
+/// times its length.
+template <class Integ> void correct_axis(CellAxis& c, const CellAxis& other, double sigma, const StepConstants& k)
+{
+    if (c.mode != CellAxis::Mode::stress_mass) return;
+    const double acc = other.L * (sigma - c.target) / c.mass;
+    Integ::correct_edge({c.L, c.L1, c.L2, c.L3}, acc, k);
+}
+
+/// The kinetic stress terms m v v of chunk grains [0, m), added in grain order to s[0..3)
+/// (xx, yy, xy): the one place these sums are formed, so every pass gives the same bits.
+inline void add_kinetic(const GrainChunk& c, const double* mass, int m, double* s)
+{
+    alignas(64) double txx[chunk], tyy[chunk], txy[chunk];
+    for (int l = 0; l < m; ++l) {
+        const double vx = c.f[f_vx][l], vy = c.f[f_vy][l];
+        txx[l] = mass[l] * vx * vx;
+        tyy[l] = mass[l] * vy * vy;
+        txy[l] = mass[l] * vx * vy;
+    }
+    for (int l = 0; l < m; ++l) {
+        s[0] += txx[l];
+        s[1] += tyy[l];
+        s[2] += txy[l];
+    }
+}
+
+/// The squared displacements since the list's build of chunk grains [0, m) at edges Lx, Ly;
+/// returns the largest.
+inline double max_displacement2(const GrainChunk& c, const double* bx, const double* by, int m, double Lx, double Ly)
+{
+    alignas(64) double d2[chunk];
+    for (int l = 0; l < m; ++l) {
+        const double ux = (c.f[f_sx][l] - bx[l]) * Lx, uy = (c.f[f_sy][l] - by[l]) * Ly;
+        d2[l] = ux * ux + uy * uy;
+    }
+    double d = 0;
+    for (int l = 0; l < m; ++l) d = std::max(d, d2[l]);
+    return d;
+}
+
+inline MotionArrays motion_of(GrainChunk& c) { return {c.f[f_sx], c.f[f_sy], c.f[f_vx], c.f[f_vy], c.f[f_w]}; }
+
+} // namespace
+
+/// What a time step adds to the force evaluation (see System::compute_forces).
+template <class Integ> struct TimeStep {
+    Integ& integ;
+    StepConstants k;                   ///< this step's constants (the corrector's)
+    const StepObserver& grains_read_after;
+    bool ahead = false;                ///< decided between the loops: the grain pass also predicts
+    CellAxis next_x{}, next_y{};       ///< the next step's predicted cell (when ahead)
+    StepConstants k_next{};            ///< the next step's constants (when ahead)
+    double max_disp2 = 0;              ///< after the next prediction (when ahead)
+};
+
+template <class Step> void System::compute_forces(Step* ts)
+{
+    constexpr bool stepping = !std::is_same_v<Step, std::nullptr_t>;
     const std::size_t n = size(), np = m_list.size();
     if (m_damping_stale) refresh_damping();
-    const double Lx = cx.L, Ly = cy.L;
+    const double Lx = cx.L, Ly = cy.L, area = Lx * Ly;
     // Affine rate h' h^-1 of the cell: enters every relative velocity, across the boundary or not.
     const double ex = cx.L1 / Lx, ey = cy.L1 / Ly;
     const double k_n = m_p.k_n, k_t = m_p.k_n * m_p.kt_ratio, mu = m_p.mu;
-    const double dt = advance_history ? m_p.dt : 0.0;
+    const double dt = stepping ? m_p.dt : 0.0;
     const double lim = m_p.max_overlap;
     const std::size_t nbp = (np + pair_block - 1) / pair_block, nbg = (n + grain_block - 1) / grain_block;
     m_block.assign((nbp + nbg) * nvals, 0.0);
@@ -373,6 +481,10 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
     Grain* G = m_g.data();
     const double* ETA = m_peta.data();
     const double *MM = m_mass.data(), *MI = m_inertia.data();
+    double* KIN = m_kin.data();
+    const double *BX = m_list.build_x().data(), *BY = m_list.build_y().data();
+    Observables o;
+    double bad_pair = -1, bad_ratio = 0;
 
 #pragma omp parallel num_threads(m_nt) if (n >= parallel_min_grains)
     {
@@ -444,7 +556,7 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     IT[sj] = oft[l];
                 }
             }
-            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0, bad_ratio = 0;
+            double sxx = 0, syy = 0, sxy = 0, el = 0, sfn = 0, bad = -1, ovmax = 0, block_bad_ratio = 0;
             double nc = 0, ns = 0;
             for (int l = 0; l < lanes; ++l) {
                 sxx += acc_xx[l]; syy += acc_yy[l]; sxy += acc_xy[l]; el += acc_el[l]; sfn += acc_fn[l];
@@ -459,24 +571,65 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     const double d = gi.a + gj.a - std::sqrt(dx * dx + dy * dy);
                     if (!(d <= lim * std::min(gi.a, gj.a))) {
                         bad = static_cast<double>(k);
-                        bad_ratio = d / std::min(gi.a, gj.a);
+                        block_bad_ratio = d / std::min(gi.a, gj.a);
                     }
                 }
-            double* o = bp + b * nvals;
-            o[0] = sxx; o[1] = syy; o[2] = sxy; o[3] = el; o[4] = sfn;
-            o[5] = nc; o[6] = ns; o[7] = bad; o[8] = bad_ratio;
+            double* out = bp + b * nvals;
+            out[0] = sxx; out[1] = syy; out[2] = sxy; out[3] = el; out[4] = sfn;
+            out[5] = nc; out[6] = ns; out[7] = bad; out[8] = block_bad_ratio;
+        }
+#pragma omp single
+        {
+            // The pair blocks' sums in block order; with a time step, the stress (the kinetic
+            // part from the predicted velocities, summed by the pass that predicted them), the
+            // cell's correction, and whether this pass may predict the next step.
+            for (std::size_t b = 0; b < nbp; ++b) {
+                const double* v = bp + b * nvals;
+                o.sxx_c += v[0]; o.syy_c += v[1]; o.sxy_c += v[2]; o.elastic += v[3]; o.sum_fn += v[4];
+                o.contacts += static_cast<std::int64_t>(v[5]);
+                o.sliding += static_cast<std::int64_t>(v[6]);
+                if (v[7] >= 0 && bad_pair < 0) {
+                    bad_pair = v[7];
+                    bad_ratio = v[8];
+                }
+            }
+            o.sxx_c /= area;
+            o.syy_c /= area;
+            o.sxy_c /= area;
+            if constexpr (stepping) {
+                double kxx = 0, kyy = 0, kxy = 0;
+                for (std::size_t b = 0; b < nbg; ++b) kxx += KIN[3 * b], kyy += KIN[3 * b + 1], kxy += KIN[3 * b + 2];
+                o.sxx = o.sxx_c + kxx / area;
+                o.syy = o.syy_c + kyy / area;
+                o.sxy = o.sxy_c + kxy / area;
+                using Integ = std::decay_t<decltype(ts->integ)>;
+                // Both axes use the stresses of this evaluation; the y edge is corrected with the
+                // x edge's predicted length (the predicted state is where the stress was measured).
+                correct_axis<Integ>(cx, cy, o.sxx, ts->k);
+                correct_axis<Integ>(cy, cx, o.syy, ts->k);
+                ts->ahead = ts->grains_read_after && !ts->grains_read_after(*this) && bad_pair < 0;
+                if (ts->ahead) {
+                    ts->next_x = cx;
+                    ts->next_y = cy;
+                    predict_axis<Integ>(ts->next_x, o.sxx, step + 2, ts->k);
+                    predict_axis<Integ>(ts->next_y, o.syy, step + 2, ts->k);
+                    ts->k_next = ts->k;
+                    ts->k_next.ilx = 1.0 / ts->next_x.L;
+                    ts->k_next.ily = 1.0 / ts->next_y.L;
+                }
+            }
         }
         // Per grain, in a fixed order: its incidences (pairs where it is first, then second).
         // A chunk of grains at a time: the incidence sums (of varying length, scalar), then
-        // the corrector and the kinetic terms on the chunk's arrays (vectorised), then the
-        // block's sums, serially in grain order.
+        // the corrector, the kinetic terms and (ahead) the next predictor on the chunk's
+        // arrays (vectorised), then the block's sums, serially in grain order.
         const std::int32_t* INC = m_list.groups().data();
         double *FX = m_fx.data(), *FY = m_fy.data(), *TQ = m_tq.data();
-        constexpr bool stepping = !std::is_same_v<std::decay_t<Corr>, std::nullptr_t>;
 #pragma omp for schedule(static)
         for (long b = 0; b < static_cast<long>(nbg); ++b) {
             const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
-            double kxx = 0, kyy = 0, kxy = 0, unb = 0, bad = -1, ke = 0;
+            double unb = 0, bad = -1, ke = 0, disp2 = 0;
+            double kin[3] = {0, 0, 0};
             for (std::size_t c0 = i0; c0 < i1; c0 += chunk) {
                 const int m = static_cast<int>(std::min<std::size_t>(chunk, i1 - c0));
                 alignas(64) double fx[chunk], fy[chunk], t[chunk];
@@ -484,14 +637,10 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     sum_group(INC, (c0 + q) / inc_lanes, IX, IY, IT, fx + q, fy + q, t + q);
                 GrainChunk c;
                 load_chunk(G + c0, m, c);
-                alignas(64) double tk_xx[chunk], tk_yy[chunk], tk_xy[chunk], t_unb[chunk], t_ke[chunk], tq[chunk];
+                alignas(64) double t_unb[chunk], t_ke[chunk], tq[chunk];
                 alignas(64) double gx[chunk], gy[chunk], gw[chunk];
                 const double *mass = MM + c0, *inertia = MI + c0;
                 for (int l = 0; l < m; ++l) {
-                    const double vx = c.f[f_vx][l], vy = c.f[f_vy][l];
-                    tk_xx[l] = mass[l] * vx * vx;
-                    tk_yy[l] = mass[l] * vy * vy;
-                    tk_xy[l] = mass[l] * vx * vy;
                     t_unb[l] = std::sqrt(fx[l] * fx[l] + fy[l] * fy[l]);
                     tq[l] = c.f[f_a][l] * t[l]; // torque of f_t t at lever arm a_i (same sign on both grains)
                     gx[l] = fx[l] * c.f[f_inv_m][l];
@@ -500,13 +649,19 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                 }
                 if constexpr (stepping) {
                     // The integrator's correction, fused here to stream through the grains once.
-                    corr(MotionArrays{c.f[f_sx], c.f[f_sy], c.f[f_vx], c.f[f_vy], c.f[f_w]}, c0, m, gx, gy, gw);
+                    ts->integ.correct(motion_of(c), c0, m, gx, gy, gw, ts->k);
                     for (int l = 0; l < m; ++l) {
                         const double vx = c.f[f_vx][l], vy = c.f[f_vy][l], w = c.f[f_w][l];
                         t_ke[l] = 0.5 * ((vx * vx + vy * vy) * mass[l] + w * w * inertia[l]);
                     }
+                    if (ts->ahead) {
+                        ts->integ.predict(motion_of(c), c0, m, ts->k_next);
+                        disp2 = std::max(disp2, max_displacement2(c, BX + c0, BY + c0, m, ts->next_x.L, ts->next_y.L));
+                        add_kinetic(c, mass, m, kin);
+                    }
                     store_chunk(G + c0, m, c);
                 } else {
+                    add_kinetic(c, mass, m, kin);
                     for (int l = 0; l < m; ++l) {
                         FX[c0 + l] = fx[l]; // a time step leaves them in the incidence slots (force_x() sums them)
                         FY[c0 + l] = fy[l];
@@ -521,35 +676,38 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
                     for (int l = 0; l < m && bad < 0; ++l)
                         if (!std::isfinite(fx[l] + fy[l] + t[l])) bad = static_cast<double>(c0 + l);
                 for (int l = 0; l < m; ++l) {
-                    kxx += tk_xx[l];
-                    kyy += tk_yy[l];
-                    kxy += tk_xy[l];
                     unb += t_unb[l];
                     if constexpr (stepping) ke += t_ke[l];
                 }
             }
-            double* o = bg + b * nvals;
-            o[0] = kxx; o[1] = kyy; o[2] = kxy; o[3] = unb; o[4] = bad; o[5] = ke;
+            double* out = bg + b * nvals;
+            out[0] = kin[0]; out[1] = kin[1]; out[2] = kin[2]; out[3] = unb; out[4] = bad; out[5] = ke;
+            out[6] = disp2;
         }
     }
-    m_net_stale = !std::is_same_v<std::decay_t<Corr>, std::nullptr_t>;
-    Observables o;
-    double bad_pair = -1, bad_grain = -1, bad_ratio = 0;
-    for (std::size_t b = 0; b < nbp; ++b) {
-        const double* v = bp + b * nvals;
-        o.sxx_c += v[0]; o.syy_c += v[1]; o.sxy_c += v[2]; o.elastic += v[3]; o.sum_fn += v[4];
-        o.contacts += static_cast<std::int64_t>(v[5]);
-        o.sliding += static_cast<std::int64_t>(v[6]);
-        if (v[7] >= 0 && bad_pair < 0) {
-            bad_pair = v[7];
-            bad_ratio = v[8];
-        }
-    }
-    double kxx = 0, kyy = 0, kxy = 0, ke = 0;
+    m_net_stale = stepping;
+    double bad_grain = -1, ke = 0;
     for (std::size_t b = 0; b < nbg; ++b) {
         const double* v = bg + b * nvals;
-        kxx += v[0]; kyy += v[1]; kxy += v[2]; o.sum_unbalanced += v[3]; ke += v[5];
+        o.sum_unbalanced += v[3]; ke += v[5];
         if (v[4] >= 0 && bad_grain < 0) bad_grain = v[4];
+    }
+    if constexpr (stepping) {
+        if (ts->ahead)
+            for (std::size_t b = 0; b < nbg; ++b) {
+                const double* v = bg + b * nvals;
+                KIN[3 * b] = v[0], KIN[3 * b + 1] = v[1], KIN[3 * b + 2] = v[2];
+                ts->max_disp2 = std::max(ts->max_disp2, v[6]);
+            }
+    } else {
+        double kxx = 0, kyy = 0, kxy = 0;
+        for (std::size_t b = 0; b < nbg; ++b) {
+            const double* v = bg + b * nvals;
+            kxx += v[0]; kyy += v[1]; kxy += v[2];
+        }
+        o.sxx = o.sxx_c + kxx / area;
+        o.syy = o.syy_c + kyy / area;
+        o.sxy = o.sxy_c + kxy / area;
     }
     if (bad_grain >= 0) {
         std::size_t i = static_cast<std::size_t>(bad_grain);
@@ -561,19 +719,13 @@ template <class Corr> void System::compute_forces(bool advance_history, Corr&& c
         fail_instability("grains " + std::to_string(m_id[PI[k]]) + " and " + std::to_string(m_id[PJ[k]]) +
                          " overlap by " + number(bad_ratio) + " of the smaller radius (limit " + number(lim) + ")");
     }
-    const double area = Lx * Ly;
-    o.sxx_c /= area;
-    o.syy_c /= area;
-    o.sxy_c /= area;
-    o.sxx = o.sxx_c + kxx / area;
-    o.syy = o.syy_c + kyy / area;
-    o.sxy = o.sxy_c + kxy / area;
-    o.ke = advance_history ? ke : m_obs.ke;
+    o.ke = stepping ? ke : m_obs.ke;
     m_obs = o;
 }
 
 void System::set_params(const Params& p)
 {
+    settled("set_params()");
     const bool switch_integrator = p.integrator != m_p.integrator;
     m_p = p;
     if (switch_integrator) {
@@ -597,8 +749,9 @@ void System::use_integrator(Derivatives&& d)
 
 void System::initial_forces()
 {
+    settled("initial_forces()");
     m_nt = omp_get_max_threads();
-    compute_forces(false, nullptr);
+    compute_forces<std::nullptr_t>(nullptr);
     const std::size_t n = size();
     std::visit([&](auto& integ) {
         for (std::size_t i = 0; i < n; ++i) {
@@ -620,84 +773,83 @@ void System::initial_forces()
 
 // ------------------------------------------------------------------ time step
 
-void System::advance()
+void System::advance(const StepObserver& grains_read_after)
 {
     // Threads: all that were asked for, or whichever of one and all is faster right now
     // (dem/threads.hpp). The results do not depend on it.
     m_nt = m_threads.begin(size(), m_nt);
     const std::int64_t rebuilds = m_list.rebuilds();
-    std::visit([&](auto& integ) { step_with(integ); }, m_integ);
+    std::visit([&](auto& integ) { step_with(integ, grains_read_after); }, m_integ);
     m_threads.end(m_list.rebuilds() == rebuilds); // a rebuild's step is not a sample of the step time
 }
 
-template <class Integ> void System::step_with(Integ& integ)
+template <class Integ> double System::predict_grains(Integ& integ, const StepConstants& k)
+{
+    const std::size_t n = size(), nbg = (n + grain_block - 1) / grain_block;
+    m_kin.assign(3 * nbg, 0.0);
+    double max_disp2 = 0;
+    Grain* G = m_g.data();
+    const double *BX = m_list.build_x().data(), *BY = m_list.build_y().data(), *MM = m_mass.data();
+    double* KIN = m_kin.data();
+    const double Lx = cx.L, Ly = cy.L;
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) num_threads(m_nt) if (n >= parallel_min_grains)
+    for (long b = 0; b < static_cast<long>(nbg); ++b) {
+        const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
+        for (std::size_t c0 = i0; c0 < i1; c0 += chunk) {
+            // A chunk in structure-of-arrays form (see GrainChunk): the predictor vectorises.
+            const int m = static_cast<int>(std::min<std::size_t>(chunk, i1 - c0));
+            GrainChunk c;
+            load_chunk(G + c0, m, c);
+            integ.predict(motion_of(c), c0, m, k);
+            max_disp2 = std::max(max_disp2, max_displacement2(c, BX + c0, BY + c0, m, Lx, Ly));
+            add_kinetic(c, MM + c0, m, KIN + 3 * b);
+            store_chunk(G + c0, m, c);
+        }
+    }
+    return max_disp2;
+}
+
+void System::kinetic_blocks()
+{
+    const std::size_t n = size(), nbg = (n + grain_block - 1) / grain_block;
+    m_kin.assign(3 * nbg, 0.0);
+    for (std::size_t b = 0; b < nbg; ++b) {
+        const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
+        for (std::size_t c0 = i0; c0 < i1; c0 += chunk) {
+            const int m = static_cast<int>(std::min<std::size_t>(chunk, i1 - c0));
+            GrainChunk c;
+            load_chunk(m_g.data() + c0, m, c);
+            add_kinetic(c, m_mass.data() + c0, m, m_kin.data() + 3 * b);
+        }
+    }
+}
+
+template <class Integ> void System::step_with(Integ& integ, const StepObserver& grains_read_after)
 {
     const std::size_t n = size();
-    StepConstants k = step_constants(m_p.dt, 1.0, 1.0);
-    const double dt = k.dt;
-
-    // Cell: the protocol's law, or the integrator for an edge with a cell mass.
-    auto predict_axis = [&](CellAxis& c, double sigma) {
-        switch (c.mode) {
-        case CellAxis::Mode::fixed: break;
-        case CellAxis::Mode::strain_rate:
-            // Exact schedule from the step counter: no accumulated rounding, restart-safe.
-            c.L = c.L_ref * (1.0 - (c.e0 + static_cast<double>(step + 1 - c.step0) * c.de));
-            c.L1 = -c.L_ref * c.de / dt;
-            break;
-        case CellAxis::Mode::stress_mass: Integ::predict_edge({c.L, c.L1, c.L2, c.L3}, k); break;
-        case CellAxis::Mode::stress_rate: {
-            double e = (c.target - sigma) / c.target;
-            e = std::clamp(e, -1.0, 1.0);
-            c.L1 = -c.gain * c.L * e;
-            c.L += dt * c.L1;
-            break;
-        }
-        }
-    };
-    predict_axis(cx, m_obs.sxx);
-    predict_axis(cy, m_obs.syy);
-    const double Lx = cx.L, Ly = cy.L;
-    k.ilx = 1.0 / Lx;
-    k.ily = 1.0 / Ly;
-
-    double max_disp2 = 0;
-    const long nl = static_cast<long>(n);
-    Grain* G = m_g.data();
-    const double *BX = m_list.build_x().data(), *BY = m_list.build_y().data();
-    const long nchunks = (nl + chunk - 1) / chunk;
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) num_threads(m_nt) if (n >= parallel_min_grains)
-    for (long b = 0; b < nchunks; ++b) {
-        // A chunk in structure-of-arrays form (see GrainChunk): the predictor vectorises.
-        const std::size_t c0 = static_cast<std::size_t>(b) * chunk;
-        const int m = static_cast<int>(std::min<std::size_t>(chunk, n - c0));
-        GrainChunk c;
-        load_chunk(G + c0, m, c);
-        alignas(64) double d2[chunk];
-        integ.predict(MotionArrays{c.f[f_sx], c.f[f_sy], c.f[f_vx], c.f[f_vy], c.f[f_w]}, c0, m, k);
-        for (int l = 0; l < m; ++l) {
-            const double ux = (c.f[f_sx][l] - BX[c0 + l]) * Lx, uy = (c.f[f_sy][l] - BY[c0 + l]) * Ly;
-            d2[l] = ux * ux + uy * uy;
-        }
-        store_chunk(G + c0, m, c);
-        for (int l = 0; l < m; ++l) max_disp2 = std::max(max_disp2, d2[l]);
+    TimeStep<Integ> ts{integ, step_constants(m_p.dt, 1.0, 1.0), grains_read_after};
+    if (m_ahead) {
+        // The last step's grain pass predicted the grains (and checked the list) for this one;
+        // the cell's prediction is repeated from the same state, which nothing may have changed.
+        predict_axis<Integ>(cx, m_obs.sxx, step + 1, ts.k);
+        predict_axis<Integ>(cy, m_obs.syy, step + 1, ts.k);
+        auto same = [](const CellAxis& a, const CellAxis& b) {
+            return a.L == b.L && a.L1 == b.L1 && a.L2 == b.L2 && a.L3 == b.L3;
+        };
+        if (!same(cx, m_ahead_x) || !same(cy, m_ahead_y))
+            throw std::logic_error("the cell changed between a step and the next one, which that step had predicted");
+        m_ahead = false;
+        ts.k.ilx = 1.0 / cx.L;
+        ts.k.ily = 1.0 / cy.L;
+    } else {
+        predict_axis<Integ>(cx, m_obs.sxx, step + 1, ts.k);
+        predict_axis<Integ>(cy, m_obs.syy, step + 1, ts.k);
+        ts.k.ilx = 1.0 / cx.L;
+        ts.k.ily = 1.0 / cy.L;
+        if (check_rebuild(predict_grains(integ, ts.k), cx.L, cy.L)) kinetic_blocks();
     }
-    check_rebuild(max_disp2);
-    compute_forces(true, [&integ, &k](MotionArrays g, std::size_t i0, int m, const double* gx, const double* gy,
-                                      const double* gw) { integ.correct(g, i0, m, gx, gy, gw, k); });
+    compute_forces(&ts);
     const double ke = m_obs.ke;
-
-    auto correct_axis = [&](CellAxis& c, const CellAxis& other, double sigma) {
-        if (c.mode != CellAxis::Mode::stress_mass) return;
-        // M L'' = L_other (sigma - target): the stress on the face times its length.
-        const double acc = other.L * (sigma - c.target) / c.mass;
-        Integ::correct_edge({c.L, c.L1, c.L2, c.L3}, acc, k);
-    };
-    // Both axes use the stresses of this evaluation; the y edge is corrected with the
-    // x edge's predicted length (the predicted state is where the stress was measured).
-    correct_axis(cx, cy, m_obs.sxx);
-    correct_axis(cy, cx, m_obs.syy);
-
     if (!std::isfinite(ke) || ke > m_p.max_ke * m_p.k_n * 4 * m_amin * m_amin * static_cast<double>(n)) {
         // Name the fastest grain.
         std::size_t worst = 0;
@@ -709,8 +861,14 @@ template <class Integ> void System::step_with(Integ& integ)
         }
         fail_instability("kinetic energy blew up (" + number(ke) + "), fastest grain " + std::to_string(m_id[worst]));
     }
-    time += dt;
+    time += ts.k.dt;
     ++step;
+    if (ts.ahead) {
+        m_ahead_x = ts.next_x;
+        m_ahead_y = ts.next_y;
+        if (check_rebuild(ts.max_disp2, ts.next_x.L, ts.next_y.L)) kinetic_blocks();
+        m_ahead = true;
+    }
 }
 
 } // namespace gran::dem

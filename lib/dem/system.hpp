@@ -4,6 +4,7 @@
 // Results are bit-identical for any number of OpenMP threads (see docs/dem.md).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -93,6 +94,13 @@ struct SystemArrays {
     std::int64_t rebuilds = 0;
 };
 
+class System;
+/// Asked once per time step, when the step's cell is final (cx, cy corrected; step and time
+/// still those before the step): will anything read the grains after this step? "No" lets
+/// the step's grain pass run the next step's predictor too (one pass over the grains less
+/// per step; the same arithmetic, so the same bits). It must not throw.
+using StepObserver = std::function<bool(const System&)>;
+
 /// The driver: owns the grains (one record each, in the engine's internal order: grains
 /// are reordered spatially at every rebuild; ids() keeps the identity), the neighbour list
 /// with its contact history, the pair loop that calls the contact law (dem/contact.hpp) and
@@ -130,7 +138,16 @@ public:
     io::Configuration configuration() const;
 
     /// Advance one time step. Throws Failure on instability (nothing is modified afterwards).
-    void advance();
+    void advance() { advance(StepObserver{}); }
+    /// The same, asking `grains_read_after` (if set) whether the grains are read after this
+    /// step. When it answers false, the system is left *ahead*: the grains already hold the
+    /// next step's prediction, and until the next advance() only the cell, step, time,
+    /// observables() and the thread record may be read (every accessor of the grains, the
+    /// pairs or the state throws std::logic_error). A signal that arrives meanwhile is
+    /// answered by one more step that is observed.
+    void advance(const StepObserver& grains_read_after);
+    /// The grains hold the next step's prediction (see advance()).
+    bool ahead() const { return m_ahead; }
     /// Force evaluation without a tangential-history increment (after load or a
     /// parameter change); sets accelerations and observables.
     void initial_forces();
@@ -150,13 +167,13 @@ public:
     double mass_of(std::size_t i) const { return m_mass[i]; }
 
     /// Grains in internal order: reduced position, fluctuating velocity, spin, radius, 1/m, 1/I.
-    const std::vector<Grain>& grains() const { return m_g; }
-    const Grain& grain(std::size_t i) const { return m_g[i]; }
+    const std::vector<Grain>& grains() const { settled("grains()"); return m_g; }
+    const Grain& grain(std::size_t i) const { settled("grain()"); return m_g[i]; }
     /// Set the position and velocity of grain i (internal order); takes effect at the next step.
-    void set_motion(std::size_t i, const Motion& q) { static_cast<Motion&>(m_g[i]) = q; }
+    void set_motion(std::size_t i, const Motion& q) { settled("set_motion()"); static_cast<Motion&>(m_g[i]) = q; }
     /// The position and velocity of grain i, writable (for an outside algorithm such as a
     /// minimiser; nothing is derived from them). A rebuild reorders the grains.
-    Motion& motion(std::size_t i) { return m_g[i]; }
+    Motion& motion(std::size_t i) { settled("motion()"); return m_g[i]; }
     /// Set 1/m and 1/I of grain i (for example 1e-300: an immovable grain); updates what derives from them.
     void set_inverse_mass(std::size_t i, double inv_m, double inv_I);
     const std::vector<std::int64_t>& ids() const { return m_id; }
@@ -175,14 +192,14 @@ public:
     const std::vector<double>& torque() const { refresh_net_forces(); return m_tq; }
     /// The neighbour list: pairs (pair_i()[k], pair_j()[k]), i < j, sorted by i, with the
     /// tangential spring force along t = (-n_y, n_x) of each.
-    const std::vector<std::int32_t>& pair_i() const { return m_list.first(); }
-    const std::vector<std::int32_t>& pair_j() const { return m_list.second(); }
-    const std::vector<double>& pair_ft() const { return m_list.springs(); }
+    const std::vector<std::int32_t>& pair_i() const { settled("pair_i()"); return m_list.first(); }
+    const std::vector<std::int32_t>& pair_j() const { settled("pair_j()"); return m_list.second(); }
+    const std::vector<double>& pair_ft() const { settled("pair_ft()"); return m_list.springs(); }
     /// Per-pair force on pair_i()[k] from pair_j()[k] of the last evaluation, and its contact
     /// flag (1 contact, 2 sliding).
     std::vector<double> pair_fx() const;
     std::vector<double> pair_fy() const;
-    const std::vector<std::uint8_t>& pair_flag() const { return m_pflag; }
+    const std::vector<std::uint8_t>& pair_flag() const { settled("pair_flag()"); return m_pflag; }
 
     /// The arrays of the state (for checkpoints), and the inverse: takes them (with p,
     /// the cell and obs already set), checks their sizes (throws Failure) and derives the rest.
@@ -190,14 +207,26 @@ public:
     void restore_arrays(SystemArrays&& s);
 
 private:
-    template <class Integ> void step_with(Integ& integ);
-    /// Pair loop and per-grain sums; corr(i, g, fx, fy, t) applies the integrator's correction
-    /// in the same pass (a no-op for the initial evaluation, which adds no history).
-    template <class Corr> void compute_forces(bool advance_history, Corr&& corr);
+    template <class Integ> void step_with(Integ& integ, const StepObserver& grains_read_after);
+    /// Pair loop and per-grain sums. With a time step (TimeStep in system.cpp): the cell's
+    /// correction between the two, the integrator's correction in the grain pass and, when
+    /// the grains are not read after the step, the next step's predictor in the same pass.
+    /// Without (nullptr): the initial evaluation, which adds no history.
+    template <class Step> void compute_forces(Step* time_step);
+    /// The predictor pass of a step that the previous one did not predict; returns the
+    /// largest squared displacement since the list's build and fills m_kin.
+    template <class Integ> double predict_grains(Integ& integ, const StepConstants& k);
+    /// m_kin from the grains as they are (after a rebuild reordered them).
+    void kinetic_blocks();
+    /// Throws std::logic_error when the system is ahead (see advance()).
+    void settled(const char* what) const { if (m_ahead) throw_ahead(what); }
+    [[noreturn]] void throw_ahead(const char* what) const;
+    void rebuild_at(double Lx, double Ly);
     /// After the list changed (rebuild, restore): the per-pair and per-slot arrays, masses, damping.
     void pairs_changed();
     void refresh_damping();
-    void check_rebuild(double max_disp2);
+    /// Rebuilds when the Verlet-skin criterion asks for it at cell edges Lx, Ly; true if it did.
+    bool check_rebuild(double max_disp2, double Lx, double Ly);
     void fail_instability(const std::string& what) const;
     /// Makes the integrator of params().integrator with state d.
     void use_integrator(Derivatives&& d);
@@ -221,6 +250,11 @@ private:
     std::vector<double> m_incx, m_incy, m_inct; ///< per slot: force on the grain, tangential force
     double m_amin = 0;                          ///< smallest radius (the kinetic-energy limit)
     std::vector<double> m_block;                ///< per-block partial sums (fixed block size)
+    /// Per grain block: the kinetic stress sums (xx, yy, xy) of the predicted velocities of
+    /// the coming step, written by whichever pass predicted them.
+    std::vector<double> m_kin;
+    bool m_ahead = false;                       ///< the grains hold the next step's prediction
+    CellAxis m_ahead_x, m_ahead_y;              ///< the cell that prediction was made for
     StepThreads m_threads;
     int m_nt = 1;                               ///< threads of the parallel loops in this step
 };

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <set>
+#include <stdexcept>
 
 #include "core/random.hpp"
 #include "dem/biaxial.hpp"
@@ -286,6 +287,81 @@ TEST_CASE("a run resumed from a checkpoint continues bit-identically", "[dem][ch
         INFO(integrator_name(integ));
         CHECK(same_state(full, resumed));
     }
+}
+
+TEST_CASE("a step whose grain pass also predicts the next step gives the same bits", "[dem][determinism][ahead]")
+{
+    const int saved = omp_get_max_threads();
+    for (Integrator integ : {Integrator::gear, Integrator::verlet})
+        for (int threads : {1, 3}) {
+            omp_set_num_threads(threads);
+            set_adaptive_threads(false);
+            System plain = driven(integ), fused = driven(integ);
+            const std::int64_t rebuilds0 = plain.rebuilds();
+            // the grains are read after every 37th step only (and stress-rate cells are covered below)
+            const StepObserver every37 = [](const System& s) { return (s.step + 1) % 37 == 0; };
+            int ahead = 0;
+            for (int k = 0; k < 400; ++k) {
+                plain.advance();
+                fused.advance(every37);
+                ahead += fused.ahead();
+                if (!fused.ahead()) REQUIRE(same_state(plain, fused));
+                CHECK(fused.observables().sxx == plain.observables().sxx);
+                CHECK(fused.observables().ke == plain.observables().ke);
+                CHECK(fused.observables().sum_unbalanced == plain.observables().sum_unbalanced);
+                CHECK(fused.cx.L == plain.cx.L);
+            }
+            INFO(integrator_name(integ) << ", " << threads << " threads");
+            CHECK(ahead == 400 - 400 / 37);
+            CHECK(plain.rebuilds() - rebuilds0 >= 3); // rebuilds happened inside fused passes too
+            CHECK(fused.rebuilds() == plain.rebuilds());
+            // ahead, the grains are not readable; the cell and the observables are
+            while (!fused.ahead()) fused.advance(every37);
+            CHECK_THROWS_AS(fused.configuration(), std::logic_error);
+            CHECK_THROWS_AS(fused.save_arrays(), std::logic_error);
+            CHECK_THROWS_AS(fused.set_params(fused.params()), std::logic_error);
+            CHECK_THROWS_AS(fused.grains(), std::logic_error);
+            CHECK_NOTHROW(fused.observables());
+            fused.cx.target *= 1.0; // unchanged: the next step runs
+            fused.advance();
+            CHECK_FALSE(fused.ahead());
+            CHECK_NOTHROW(fused.configuration());
+        }
+    omp_set_num_threads(saved);
+    set_adaptive_threads(true);
+}
+
+TEST_CASE("a cell changed while the grains hold the next step's prediction is refused", "[dem][ahead]")
+{
+    System s = driven(Integrator::gear, 500);
+    s.advance([](const System&) { return false; });
+    REQUIRE(s.ahead());
+    s.cx.L1 *= 1.5; // the prediction was made for the other cell
+    CHECK_THROWS_AS(s.advance(), std::logic_error);
+}
+
+TEST_CASE("overdamped stress-rate cells (the preparation's) are predicted ahead with the same bits", "[dem][determinism][ahead]")
+{
+    auto make = [] {
+        System s;
+        auto pq = s.params();
+        pq.zeta = 0.7;
+        s.set_params(pq);
+        s.load(moving_gas(2500, 3, 0.7, 0.1));
+        for (CellAxis* c : {&s.cx, &s.cy}) {
+            c->mode = CellAxis::Mode::stress_rate;
+            c->target = 1;
+            c->gain = 1e-2;
+        }
+        return s;
+    };
+    System plain = make(), fused = make();
+    for (int k = 0; k < 300; ++k) {
+        plain.advance();
+        fused.advance([](const System& s) { return s.step % 50 == 49; });
+    }
+    REQUIRE_FALSE(fused.ahead());
+    CHECK(same_state(plain, fused));
 }
 
 TEST_CASE("a corrupt or truncated checkpoint is rejected", "[dem][checkpoint]")
