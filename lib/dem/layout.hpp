@@ -185,6 +185,40 @@ inline void store_chunk(Grain* G, int m, GrainChunk& c) { move_chunk<false>(rein
 
 enum Field { f_sx, f_sy, f_vx, f_vy, f_w, f_a, f_inv_m, f_inv_I };
 
+/// The kinetic stress terms m v v of chunk grains [0, m), added in grain order to s[0..3)
+/// (xx, yy, xy): the one place these sums are formed, so every pass gives the same bits.
+inline void add_kinetic(const GrainChunk& c, const double* mass, int m, double* s)
+{
+    alignas(64) double txx[chunk], tyy[chunk], txy[chunk];
+    for (int l = 0; l < m; ++l) {
+        const double vx = c.f[f_vx][l], vy = c.f[f_vy][l];
+        txx[l] = mass[l] * vx * vx;
+        tyy[l] = mass[l] * vy * vy;
+        txy[l] = mass[l] * vx * vy;
+    }
+    for (int l = 0; l < m; ++l) {
+        s[0] += txx[l];
+        s[1] += tyy[l];
+        s[2] += txy[l];
+    }
+}
+
+/// The squared displacements since the list's build of chunk grains [0, m) at edges Lx, Ly;
+/// returns the largest.
+inline double max_displacement2(const GrainChunk& c, const double* bx, const double* by, int m, double Lx, double Ly)
+{
+    alignas(64) double d2[chunk];
+    for (int l = 0; l < m; ++l) {
+        const double ux = (c.f[f_sx][l] - bx[l]) * Lx, uy = (c.f[f_sy][l] - by[l]) * Ly;
+        d2[l] = ux * ux + uy * uy;
+    }
+    double d = 0;
+    for (int l = 0; l < m; ++l) d = std::max(d, d2[l]);
+    return d;
+}
+
+inline MotionArrays motion_of(GrainChunk& c) { return {c.f[f_sx], c.f[f_sy], c.f[f_vx], c.f[f_vy], c.f[f_w]}; }
+
 /// Grains per incidence group (see NeighbourList::index in dem/neighbours.hpp).
 constexpr int inc_lanes = 8;
 static_assert(chunk % inc_lanes == 0, "chunks hold whole incidence groups");

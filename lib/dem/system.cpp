@@ -68,96 +68,6 @@ const char* damping_name(Damping damping)
     return damping == Damping::rate ? "rate" : "per-pair";
 }
 
-void System::load(const io::Configuration& c)
-{
-    const std::size_t n = c.size();
-    xlo = c.box.xlo;
-    ylo = c.box.ylo;
-    cx = CellAxis{};
-    cy = CellAxis{};
-    cx.L = c.box.lx();
-    cy.L = c.box.ly();
-    reference = c.has_reference ? c.reference : c.box;
-    step = c.timestep;
-    time = c.time;
-    m_id = c.id;
-    m_type = c.type;
-    m_imx = c.ix;
-    m_imy = c.iy;
-    m_g.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        Grain& g = m_g[i];
-        g.a = c.radius[i];
-        const double m = M_PI * g.a * g.a; // rho = 1 per unit area
-        g.inv_m = 1.0 / m;
-        g.inv_I = 2.0 / (m * g.a * g.a); // I = m a^2 / 2
-        g.sx = (c.x[i] - xlo) / cx.L;
-        g.sy = (c.y[i] - ylo) / cy.L;
-        g.vx = c.has_velocities ? c.vx[i] : 0.0;
-        g.vy = c.has_velocities ? c.vy[i] : 0.0;
-        g.w = c.has_velocities ? c.omega[i] : 0.0;
-    }
-    Derivatives zero;
-    for (auto* v : {&zero.ax, &zero.ay, &zero.aw, &zero.jx, &zero.jy, &zero.jw}) v->assign(n, 0.0);
-    use_integrator(std::move(zero));
-    m_list = NeighbourList{};
-    m_ahead = false;
-    m_nt = omp_get_max_threads();
-    rebuild();
-    initial_forces();
-}
-
-io::Configuration System::configuration() const
-{
-    settled("configuration()");
-    io::Configuration c;
-    const std::size_t n = size();
-    c.has_images = true;
-    c.has_velocities = true;
-    c.has_reference = true;
-    c.box = box();
-    c.reference = reference;
-    c.timestep = step;
-    c.time = time;
-    c.resize(n);
-    std::vector<std::int32_t> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::int32_t u, std::int32_t v) { return m_id[u] < m_id[v]; });
-    const double Lx = cx.L, Ly = cy.L;
-    for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t i = order[k];
-        const Grain& g = m_g[i];
-        c.id[k] = m_id[i];
-        c.type[k] = m_type[i];
-        c.radius[k] = g.a;
-        double fx = std::floor(g.sx), fy = std::floor(g.sy);
-        double ux = g.sx - fx, uy = g.sy - fy;
-        std::int32_t mx = m_imx[i] + static_cast<std::int32_t>(fx), my = m_imy[i] + static_cast<std::int32_t>(fy);
-        double x = xlo + ux * Lx, y = ylo + uy * Ly;
-        wrap_coordinate(x, mx, xlo, Lx);
-        wrap_coordinate(y, my, ylo, Ly);
-        c.x[k] = x;
-        c.y[k] = y;
-        c.ix[k] = mx;
-        c.iy[k] = my;
-        // Total velocity: fluctuation plus the affine field h' h^-1 (r - lo) of the primary image.
-        c.vx[k] = g.vx + cx.L1 * (x - xlo) / Lx;
-        c.vy[k] = g.vy + cy.L1 * (y - ylo) / Ly;
-        c.omega[k] = g.w;
-    }
-    return c;
-}
-
-void System::momentum(double& px, double& py) const
-{
-    settled("momentum()");
-    px = py = 0;
-    for (const Grain& g : m_g) {
-        px += g.vx / g.inv_m;
-        py += g.vy / g.inv_m;
-    }
-}
-
 int System::threads_last_step() const { return size() >= parallel_min_grains ? m_nt : 1; }
 
 void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
@@ -168,58 +78,6 @@ void System::set_inverse_mass(std::size_t i, double inv_m, double inv_I)
     m_mass[i] = 1.0 / inv_m;
     m_inertia[i] = 1.0 / inv_I;
     m_damping_stale = true; // the pair damping depends on the masses (refreshed once, at the next evaluation)
-}
-
-SystemArrays System::save_arrays() const
-{
-    settled("save_arrays()");
-    SystemArrays s;
-    const std::size_t n = size();
-    s.id = m_id;
-    s.type = m_type;
-    s.imx = m_imx;
-    s.imy = m_imy;
-    for (auto* v : {&s.a, &s.inv_m, &s.inv_I, &s.sx, &s.sy, &s.vx, &s.vy, &s.w}) v->resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Grain& g = m_g[i];
-        s.a[i] = g.a; s.inv_m[i] = g.inv_m; s.inv_I[i] = g.inv_I;
-        s.sx[i] = g.sx; s.sy[i] = g.sy; s.vx[i] = g.vx; s.vy[i] = g.vy; s.w[i] = g.w;
-    }
-    s.d = std::visit([](const auto& integ) { return integ.save(); }, m_integ);
-    s.bsx = m_list.build_x();
-    s.bsy = m_list.build_y();
-    s.build_Lx = m_list.build_Lx();
-    s.build_Ly = m_list.build_Ly();
-    s.pi = m_list.first();
-    s.pj = m_list.second();
-    s.pft = m_list.springs();
-    s.rebuilds = m_list.rebuilds();
-    return s;
-}
-
-void System::restore_arrays(SystemArrays&& s)
-{
-    const std::size_t n = s.id.size(), np = s.pi.size();
-    for (std::size_t len : {s.type.size(), s.imx.size(), s.imy.size(), s.a.size(), s.inv_m.size(), s.inv_I.size(),
-                            s.sx.size(), s.sy.size(), s.vx.size(), s.vy.size(), s.w.size(), s.d.ax.size(),
-                            s.bsx.size(), s.bsy.size()})
-        if (len != n) throw Failure("grain arrays differ in length");
-    if (s.pj.size() != np || s.pft.size() != np) throw Failure("pair arrays differ in length");
-    m_id = std::move(s.id);
-    m_type = std::move(s.type);
-    m_imx = std::move(s.imx);
-    m_imy = std::move(s.imy);
-    m_g.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        Grain& g = m_g[i];
-        g.a = s.a[i]; g.inv_m = s.inv_m[i]; g.inv_I = s.inv_I[i];
-        g.sx = s.sx[i]; g.sy = s.sy[i]; g.vx = s.vx[i]; g.vy = s.vy[i]; g.w = s.w[i];
-    }
-    use_integrator(std::move(s.d));
-    m_ahead = false;
-    m_list.restore(m_g, std::move(s.pi), std::move(s.pj), std::move(s.pft), std::move(s.bsx), std::move(s.bsy),
-                   s.build_Lx, s.build_Ly, s.rebuilds);
-    pairs_changed();
 }
 
 void System::throw_ahead(const char* what) const
@@ -375,75 +233,6 @@ void System::refresh_forces()
 
 // ------------------------------------------------------------------ forces
 
-namespace {
-
-/// The cell edge's law before the force evaluation of the step that ends with `steps_after`
-/// steps done: the protocol's schedule, the integrator's predictor (cell mass) or the
-/// overdamped control on the last stress.
-template <class Integ> void predict_axis(CellAxis& c, double sigma, std::int64_t steps_after, const StepConstants& k)
-{
-    switch (c.mode) {
-    case CellAxis::Mode::fixed: break;
-    case CellAxis::Mode::strain_rate:
-        // Exact schedule from the step counter: no accumulated rounding, restart-safe.
-        c.L = c.L_ref * (1.0 - (c.e0 + static_cast<double>(steps_after - c.step0) * c.de));
-        c.L1 = -c.L_ref * c.de / k.dt;
-        break;
-    case CellAxis::Mode::stress_mass: Integ::predict_edge({c.L, c.L1, c.L2, c.L3}, k); break;
-    case CellAxis::Mode::stress_rate: {
-        double e = (c.target - sigma) / c.target;
-        e = std::clamp(e, -1.0, 1.0);
-        c.L1 = -c.gain * c.L * e;
-        c.L += k.dt * c.L1;
-        break;
-    }
-    }
-}
-
-/// The cell-mass edge's corrector: M L'' = L_other (sigma - target), the stress on the face
-/// times its length.
-template <class Integ> void correct_axis(CellAxis& c, const CellAxis& other, double sigma, const StepConstants& k)
-{
-    if (c.mode != CellAxis::Mode::stress_mass) return;
-    const double acc = other.L * (sigma - c.target) / c.mass;
-    Integ::correct_edge({c.L, c.L1, c.L2, c.L3}, acc, k);
-}
-
-/// The kinetic stress terms m v v of chunk grains [0, m), added in grain order to s[0..3)
-/// (xx, yy, xy): the one place these sums are formed, so every pass gives the same bits.
-inline void add_kinetic(const GrainChunk& c, const double* mass, int m, double* s)
-{
-    alignas(64) double txx[chunk], tyy[chunk], txy[chunk];
-    for (int l = 0; l < m; ++l) {
-        const double vx = c.f[f_vx][l], vy = c.f[f_vy][l];
-        txx[l] = mass[l] * vx * vx;
-        tyy[l] = mass[l] * vy * vy;
-        txy[l] = mass[l] * vx * vy;
-    }
-    for (int l = 0; l < m; ++l) {
-        s[0] += txx[l];
-        s[1] += tyy[l];
-        s[2] += txy[l];
-    }
-}
-
-/// The squared displacements since the list's build of chunk grains [0, m) at edges Lx, Ly;
-/// returns the largest.
-inline double max_displacement2(const GrainChunk& c, const double* bx, const double* by, int m, double Lx, double Ly)
-{
-    alignas(64) double d2[chunk];
-    for (int l = 0; l < m; ++l) {
-        const double ux = (c.f[f_sx][l] - bx[l]) * Lx, uy = (c.f[f_sy][l] - by[l]) * Ly;
-        d2[l] = ux * ux + uy * uy;
-    }
-    double d = 0;
-    for (int l = 0; l < m; ++l) d = std::max(d, d2[l]);
-    return d;
-}
-
-inline MotionArrays motion_of(GrainChunk& c) { return {c.f[f_sx], c.f[f_sy], c.f[f_vx], c.f[f_vy], c.f[f_w]}; }
-
-} // namespace
 
 /// What a time step adds to the force evaluation (see System::compute_forces).
 template <class Integ> struct TimeStep {
@@ -605,14 +394,14 @@ template <class Step> void System::compute_forces(Step* ts)
                 using Integ = std::decay_t<decltype(ts->integ)>;
                 // Both axes use the stresses of this evaluation; the y edge is corrected with the
                 // x edge's predicted length (the predicted state is where the stress was measured).
-                correct_axis<Integ>(cx, cy, o.sxx, ts->k);
-                correct_axis<Integ>(cy, cx, o.syy, ts->k);
+                cell::correct<Integ>(cx, cy, o.sxx, ts->k);
+                cell::correct<Integ>(cy, cx, o.syy, ts->k);
                 ts->ahead = ts->grains_read_after && !ts->grains_read_after(*this) && bad_pair < 0;
                 if (ts->ahead) {
                     ts->next_x = cx;
                     ts->next_y = cy;
-                    predict_axis<Integ>(ts->next_x, o.sxx, step + 2, ts->k);
-                    predict_axis<Integ>(ts->next_y, o.syy, step + 2, ts->k);
+                    cell::predict<Integ>(ts->next_x, o.sxx, step + 2, ts->k);
+                    cell::predict<Integ>(ts->next_y, o.syy, step + 2, ts->k);
                     ts->k_next = ts->k;
                     ts->k_next.ilx = 1.0 / ts->next_x.L;
                     ts->k_next.ily = 1.0 / ts->next_y.L;
@@ -831,8 +620,8 @@ template <class Integ> void System::step_with(Integ& integ, const StepObserver& 
     if (m_ahead) {
         // The last step's grain pass predicted the grains (and checked the list) for this one;
         // the cell's prediction is repeated from the same state, which nothing may have changed.
-        predict_axis<Integ>(cx, m_obs.sxx, step + 1, ts.k);
-        predict_axis<Integ>(cy, m_obs.syy, step + 1, ts.k);
+        cell::predict<Integ>(cx, m_obs.sxx, step + 1, ts.k);
+        cell::predict<Integ>(cy, m_obs.syy, step + 1, ts.k);
         auto same = [](const CellAxis& a, const CellAxis& b) {
             return a.L == b.L && a.L1 == b.L1 && a.L2 == b.L2 && a.L3 == b.L3;
         };
@@ -842,8 +631,8 @@ template <class Integ> void System::step_with(Integ& integ, const StepObserver& 
         ts.k.ilx = 1.0 / cx.L;
         ts.k.ily = 1.0 / cy.L;
     } else {
-        predict_axis<Integ>(cx, m_obs.sxx, step + 1, ts.k);
-        predict_axis<Integ>(cy, m_obs.syy, step + 1, ts.k);
+        cell::predict<Integ>(cx, m_obs.sxx, step + 1, ts.k);
+        cell::predict<Integ>(cy, m_obs.syy, step + 1, ts.k);
         ts.k.ilx = 1.0 / cx.L;
         ts.k.ily = 1.0 / cy.L;
         if (check_rebuild(predict_grains(integ, ts.k), cx.L, cy.L)) kinetic_blocks();

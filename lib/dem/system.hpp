@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/box.hpp"
+#include "dem/cell.hpp"
 #include "dem/contact.hpp"
 #include "dem/integrator.hpp"
 #include "dem/layout.hpp"
@@ -46,28 +47,6 @@ struct Params {
     double max_ke = 0.01;       ///< instability: kinetic energy per grain beyond max_ke k_n d_min^2
     Integrator integrator = Integrator::gear;
     bool sort = true;           ///< spatially sort grains at each neighbour-list rebuild
-};
-
-/// One edge of the cell and the law that drives it.
-struct CellAxis {
-    enum class Mode : std::uint32_t {
-        fixed = 0,          ///< L constant
-        strain_rate = 1,    ///< L = L_ref (1 - (e0 + (step - step0) de)), exactly, from the step counter
-        stress_mass = 2,    ///< M L'' = L_other (sigma - target): a fictitious cell mass
-        stress_rate = 3,    ///< L'/L = -gain clamp((target - sigma)/target, -1, 1): overdamped control
-    };
-    Mode mode = Mode::fixed;
-    double L = 1;       ///< current length
-    double L1 = 0;      ///< dL/dt
-    double L2 = 0;      ///< d2L/dt2 (Gear; the last acceleration for Verlet)
-    double L3 = 0;      ///< d3L/dt3 (Gear)
-    double L_ref = 1;   ///< strain_rate: reference length (strain origin)
-    double e0 = 0;      ///< strain_rate: strain at step0
-    std::int64_t step0 = 0;
-    double de = 0;      ///< strain_rate: strain per step (positive = shortening)
-    double target = 1;  ///< stress modes: target stress (compression positive)
-    double mass = 1;    ///< stress_mass: the cell mass M
-    double gain = 0;    ///< stress_rate: maximum strain rate (1/time)
 };
 
 /// Quantities from the last force evaluation and the last corrector pass.
