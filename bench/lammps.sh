@@ -81,8 +81,10 @@ now() { date +%s.%N; }
 gran_wall() { # threads until
     local a b
     a=$(now)
-    "$bin/gran-biaxial" "$sample" --until "$2" --curve /dev/null --strain-per-step $sps --threads "$1" -q
+    "$bin/gran-biaxial" "$sample" --until "$2" --curve /dev/null --strain-per-step $sps --threads "$1" 2>"$glog"
     b=$(now)
+    # what the thread governor chose (the line gran-biaxial prints at the end with T > 1)
+    grep -h 'steps on' "$glog" | sed 's/^gran-biaxial: /# governor, run of --threads '"$1"': /' >> "$gov"
     echo "$b - $a" | bc -l
 }
 lammps_loop() { # procs
@@ -93,8 +95,8 @@ lammps_loop() { # procs
 }
 until=$(awk -v s="$steps" -v p=$sps 'BEGIN { printf "%.12g", (s - 0.5) * p }')
 load=$(cut -d' ' -f1-3 /proc/loadavg)
-tmp=$(mktemp)
-trap 'rm -f "$tmp"' EXIT
+tmp=$(mktemp) glog=$(mktemp) gov=$(mktemp)
+trap 'rm -f "$tmp" "$glog" "$gov"' EXIT
 help=$(lmp -h)
 version=$(sed -n 's/^Large-scale.*Simulator - //p' <<<"$help")
 {
@@ -122,6 +124,7 @@ for t in 1 2; do
     awk -v t="$t" -v g="${rate[gran$t]}" -v l="${rate[lammps$t]}" \
         'BEGIN { printf "# ratio gran/lammps, %s thread%s: %.2f\n", t, (t > 1 ? "s" : ""), g / l }' | tee -a "$tmp" >&2
 done
+grep -v ' 0 steps on\| 1 steps on' "$gov" >> "$tmp" || true
 echo "# load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$tmp"
 mv "$tmp" "$out"
 trap - EXIT

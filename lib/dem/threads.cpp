@@ -63,7 +63,7 @@ void ThreadGovernor::set_max(int t)
     m_phase = Phase::probe_one;
     m_count = 0;
     m_len = m_probe;
-    m_time_one = m_time_max = m_time_max_all = 0;
+    m_time_one = m_time_max = m_time_settle = 0;
 }
 
 namespace {
@@ -73,6 +73,8 @@ constexpr double margin = 0.9;
 // A one-thread probe that waited for a core this share of its time found every core taken.
 // Idle machine: 0-2 % (kernel threads); beside two busy processes on two cores: about 1/3.
 constexpr double busy_wait_share = 0.1;
+// The settling steps of the all-threads probe may take this many one-thread probes.
+constexpr double settle_allowance = 4;
 } // namespace
 
 double ThreadGovernor::runqueue_wait_seconds()
@@ -126,16 +128,24 @@ void ThreadGovernor::record(double seconds)
             }
             m_phase = Phase::probe_max;
             m_count = 0;
-            m_time_max = m_time_max_all = 0;
+            m_time_max = m_time_settle = 0;
         }
         break;
     case Phase::probe_max:
-        m_time_max_all += seconds;
-        if (m_count > m_settle) m_time_max += seconds;
-        // It cannot win; or one step took longer than the whole one-thread probe: beside
-        // busy processes the first step waits for the woken worker to get a core (21-49 ms
-        // against a 13-47 ms probe at N = 10 000), on an idle machine a few ms at most.
-        if (seconds > m_time_one || m_time_max > m_time_one || m_time_max_all > 2 * m_time_one) choose(1);
+        if (m_count <= m_settle) {
+            // The workers wake up. Beside busy processes the first step waits for the woken
+            // worker to get a core (21-49 ms against a 13-47 ms probe at N = 10 000); but on
+            // the idle VM too it took 10-21 ms in 12 of 30 runs (against a 10.5 ms probe: the
+            // host wakes the halted second vCPU), and ending the probe there ran those runs
+            // on one thread. So the settling steps may take a few probes' time; the counted
+            // steps decide.
+            m_time_settle += seconds;
+            if (m_time_settle > settle_allowance * m_time_one) choose(1);
+            break;
+        }
+        m_time_max += seconds;
+        // It cannot win; or one counted step took longer than the whole one-thread probe.
+        if (seconds > m_time_one || m_time_max > m_time_one) choose(1);
         else if (m_count == m_len) {
             if (m_time_max >= margin * m_time_one) choose(1, m_time_max >= m_time_one);
             // A switch from one thread to all needs a second win in a row: beside busy

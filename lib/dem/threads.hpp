@@ -25,7 +25,8 @@ void set_adaptive_threads(bool on);
 
 /// Probes one thread for a few steps, then all threads, and runs the faster for a
 /// stretch before probing again. A probe of all threads stops as soon as it cannot win
-/// (its time already exceeds the one-thread probe's), so a busy machine costs little;
+/// (the time of its counted steps already exceeds the one-thread probe's, or its settling
+/// steps, the workers waking up, took four such probes), so a busy machine costs little;
 /// all threads must beat one by 10 % to be chosen, in two probes in a row when one thread
 /// ran before (a probe is a few scheduler slices long: beside busy processes all threads
 /// win one by chance), and while they run each window of probe - settle steps must stay
@@ -94,7 +95,7 @@ private:
     int m_max = 1, m_choice = 1;
     Phase m_phase = Phase::probe_one;
     int m_count = 0, m_wins = 0;
-    double m_time_one = 0, m_time_max = 0, m_time_max_all = 0;
+    double m_time_one = 0, m_time_max = 0, m_time_settle = 0;
     std::int64_t m_single = 0, m_multi = 0, m_busy_probes = 0, m_skipped = 0;
     WaitClock m_wait_clock;
     double m_wait_start = -1; ///< the wait clock when the one-thread probe's counted steps began

@@ -131,18 +131,33 @@ TEST_CASE("a catastrophically slow start of the all-threads probe ends it", "[de
     feed(g, 10, 1.0, 1.0);
     g.record(100.0); // a settling step that took a whole scheduling delay
     CHECK(g.threads() == 1);
-    // one step longer than the whole one-thread probe (8 counted seconds) also ends it
+    // the settling steps (the workers waking up) may take four one-thread probes (8 counted
+    // seconds): a first step of twice the probe is the idle VM waking its second core
     ThreadGovernor w(10, 2, 100);
     w.set_max(2);
     feed(w, 10, 1.0, 1.0);
-    w.record(7.0); // a slow first step on all threads (the woken worker) is allowed
+    w.record(17.0);
+    w.record(14.0);
     CHECK(w.threads() == 2);
+    feed(w, 8, 1.0, 0.5); // and the counted steps win: all threads (the first of two wins)
+    feed(w, 10 + 10, 1.0, 0.5);
+    CHECK(w.threads() == 2);
+    CHECK(w.period() == 100);
     ThreadGovernor v(10, 2, 100);
     v.set_max(2);
     feed(v, 10, 1.0, 1.0);
-    v.record(9.0);
+    v.record(17.0);
+    v.record(16.0); // 33 > 4 x 8
     CHECK(v.threads() == 1);
-    CHECK(v.steps_multi() == 1);
+    CHECK(v.steps_multi() == 2);
+    // one counted step longer than the whole one-thread probe ends it too
+    ThreadGovernor u(10, 2, 100);
+    u.set_max(2);
+    feed(u, 10, 1.0, 1.0);
+    feed(u, 2, 1.0, 0.5);
+    u.record(9.0);
+    CHECK(u.threads() == 1);
+    CHECK(u.steps_multi() == 3);
     ThreadGovernor one;
     one.set_max(1);
     feed(one, 500, 1.0, 1.0);
