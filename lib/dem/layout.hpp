@@ -185,35 +185,49 @@ inline void store_chunk(Grain* G, int m, GrainChunk& c) { move_chunk<false>(rein
 
 enum Field { f_sx, f_sy, f_vx, f_vy, f_w, f_a, f_inv_m, f_inv_I };
 
-/// The kinetic stress terms m v v of chunk grains [0, m), added in grain order to s[0..3)
-/// (xx, yy, xy): the one place these sums are formed, so every pass gives the same bits.
-inline void add_kinetic(const GrainChunk& c, const double* mass, int m, double* s)
+/// The kinetic stress terms m v v (xx, yy, xy) of chunk grains [0, m). Their sums are
+/// always taken in grain order, per grain block (add_kinetic, or inside the grain pass's
+/// own sum loop, where three more independent chains cost no extra latency).
+struct KineticTerms {
+    alignas(64) double xx[chunk], yy[chunk], xy[chunk];
+};
+inline void kinetic_terms(const GrainChunk& c, const double* mass, int m, KineticTerms& t)
 {
-    alignas(64) double txx[chunk], tyy[chunk], txy[chunk];
     for (int l = 0; l < m; ++l) {
         const double vx = c.f[f_vx][l], vy = c.f[f_vy][l];
-        txx[l] = mass[l] * vx * vx;
-        tyy[l] = mass[l] * vy * vy;
-        txy[l] = mass[l] * vx * vy;
+        t.xx[l] = mass[l] * vx * vx;
+        t.yy[l] = mass[l] * vy * vy;
+        t.xy[l] = mass[l] * vx * vy;
     }
+}
+/// Adds the terms of grains [0, m) in grain order to s[0..3).
+inline void add_kinetic(const KineticTerms& t, int m, double* s)
+{
     for (int l = 0; l < m; ++l) {
-        s[0] += txx[l];
-        s[1] += tyy[l];
-        s[2] += txy[l];
+        s[0] += t.xx[l];
+        s[1] += t.yy[l];
+        s[2] += t.xy[l];
     }
 }
 
 /// The squared displacements since the list's build of chunk grains [0, m) at edges Lx, Ly;
-/// returns the largest.
+/// returns the largest. A maximum does not depend on the order it is taken in (the squares
+/// are never -0, and a NaN loses every comparison in any order), so 8 lanes take it.
 inline double max_displacement2(const GrainChunk& c, const double* bx, const double* by, int m, double Lx, double Ly)
 {
+    constexpr int w = 8;
     alignas(64) double d2[chunk];
     for (int l = 0; l < m; ++l) {
         const double ux = (c.f[f_sx][l] - bx[l]) * Lx, uy = (c.f[f_sy][l] - by[l]) * Ly;
         d2[l] = ux * ux + uy * uy;
     }
+    const int mw = (m + w - 1) / w * w;
+    for (int l = m; l < mw; ++l) d2[l] = 0;
+    alignas(64) double lane[w] = {};
+    for (int l0 = 0; l0 < mw; l0 += w)
+        for (int e = 0; e < w; ++e) lane[e] = lane[e] < d2[l0 + e] ? d2[l0 + e] : lane[e];
     double d = 0;
-    for (int l = 0; l < m; ++l) d = std::max(d, d2[l]);
+    for (int e = 0; e < w; ++e) d = d < lane[e] ? lane[e] : d;
     return d;
 }
 

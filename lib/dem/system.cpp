@@ -418,6 +418,8 @@ template <class Step> void System::compute_forces(Step* ts)
         for (long b = 0; b < static_cast<long>(nbg); ++b) {
             const std::size_t i0 = b * grain_block, i1 = std::min(n, i0 + grain_block);
             double unb = 0, bad = -1, ke = 0, disp2 = 0;
+            bool with_kinetic = true;
+            if constexpr (stepping) with_kinetic = ts->ahead;
             double kin[3] = {0, 0, 0};
             for (std::size_t c0 = i0; c0 < i1; c0 += chunk) {
                 const int m = static_cast<int>(std::min<std::size_t>(chunk, i1 - c0));
@@ -426,6 +428,7 @@ template <class Step> void System::compute_forces(Step* ts)
                     sum_group(INC, (c0 + q) / inc_lanes, IX, IY, IT, fx + q, fy + q, t + q);
                 GrainChunk c;
                 load_chunk(G + c0, m, c);
+                KineticTerms kt; // of the predicted velocities (ahead), or of the present ones (no step)
                 alignas(64) double t_unb[chunk], t_ke[chunk], tq[chunk];
                 alignas(64) double gx[chunk], gy[chunk], gw[chunk];
                 const double *mass = MM + c0, *inertia = MI + c0;
@@ -446,11 +449,11 @@ template <class Step> void System::compute_forces(Step* ts)
                     if (ts->ahead) {
                         ts->integ.predict(motion_of(c), c0, m, ts->k_next);
                         disp2 = std::max(disp2, max_displacement2(c, BX + c0, BY + c0, m, ts->next_x.L, ts->next_y.L));
-                        add_kinetic(c, mass, m, kin);
+                        kinetic_terms(c, mass, m, kt);
                     }
                     store_chunk(G + c0, m, c);
                 } else {
-                    add_kinetic(c, mass, m, kin);
+                    kinetic_terms(c, mass, m, kt);
                     for (int l = 0; l < m; ++l) {
                         FX[c0 + l] = fx[l]; // a time step leaves them in the incidence slots (force_x() sums them)
                         FY[c0 + l] = fy[l];
@@ -464,10 +467,19 @@ template <class Step> void System::compute_forces(Step* ts)
                 if (nonfinite && bad < 0)
                     for (int l = 0; l < m && bad < 0; ++l)
                         if (!std::isfinite(fx[l] + fy[l] + t[l])) bad = static_cast<double>(c0 + l);
-                for (int l = 0; l < m; ++l) {
-                    unb += t_unb[l];
-                    if constexpr (stepping) ke += t_ke[l];
-                }
+                if (with_kinetic) // one loop: the five chains' latencies overlap
+                    for (int l = 0; l < m; ++l) {
+                        unb += t_unb[l];
+                        if constexpr (stepping) ke += t_ke[l];
+                        kin[0] += kt.xx[l];
+                        kin[1] += kt.yy[l];
+                        kin[2] += kt.xy[l];
+                    }
+                else
+                    for (int l = 0; l < m; ++l) {
+                        unb += t_unb[l];
+                        if constexpr (stepping) ke += t_ke[l];
+                    }
             }
             double* out = bg + b * nvals;
             out[0] = kin[0]; out[1] = kin[1]; out[2] = kin[2]; out[3] = unb; out[4] = bad; out[5] = ke;
@@ -591,7 +603,9 @@ template <class Integ> double System::predict_grains(Integ& integ, const StepCon
             load_chunk(G + c0, m, c);
             integ.predict(motion_of(c), c0, m, k);
             max_disp2 = std::max(max_disp2, max_displacement2(c, BX + c0, BY + c0, m, Lx, Ly));
-            add_kinetic(c, MM + c0, m, KIN + 3 * b);
+            KineticTerms kt;
+            kinetic_terms(c, MM + c0, m, kt);
+            add_kinetic(kt, m, KIN + 3 * b);
             store_chunk(G + c0, m, c);
         }
     }
@@ -608,7 +622,9 @@ void System::kinetic_blocks()
             const int m = static_cast<int>(std::min<std::size_t>(chunk, i1 - c0));
             GrainChunk c;
             load_chunk(m_g.data() + c0, m, c);
-            add_kinetic(c, m_mass.data() + c0, m, m_kin.data() + 3 * b);
+            KineticTerms kt;
+            kinetic_terms(c, m_mass.data() + c0, m, kt);
+            add_kinetic(kt, m, m_kin.data() + 3 * b);
         }
     }
 }
