@@ -13,28 +13,32 @@
 #include "scaling/bootstrap.hpp"
 #include "scaling/collapse.hpp"
 
+namespace {
+const char* const about =
+    "Find the exponents of the collapse <X>(L, eps1) = L^-rho H(L Delta^nu), Delta = (ec - eps1)/ec,\n"
+    "of the curves in LONGTABLE (gran-mean outputs tagged with eps1, joined with cat;\n"
+    "- or nothing for standard input). The raw means are fitted (the form holds for them);\n"
+    "--normalize mesh divides each curve by its own mesh-scale value (the row with W = 0,\n"
+    "else the smallest L) first. The quality S is Houdayer-Hartmann's on ln x = ln(L Delta^nu),\n"
+    "ln y = ln(<X> L^rho), made continuous: each point against the other curves' cubic\n"
+    "interpolants, whose weights go smoothly to 0 at the ends of each curve (no notches);\n"
+    "minimum-overlap safeguard; S is minimised over a grid, then locally (NLopt Subplex).\n"
+    "Verdict: chi2 = N S / 2 over dof = N / 2 - parameters; '# verdict rejected' when\n"
+    "chi2/dof > 1 + 3 sqrt(2/dof) (no bootstrap then). Errors: with --bootstrap N --samples\n"
+    "FILE, the standard deviation of N full refits of resampled samples times B; otherwise\n"
+    "the covariance 4 B^2 H^-1, H the Hessian of N S at the minimum (or the profile of N S\n"
+    "where it is not positive definite, and always with --fit-ec); B = sqrt(max(1, chi2/dof))\n"
+    "is the Birge factor ('# birge' line when above 1). --method bayes instead maximises\n"
+    "the likelihood of a Gaussian-process master curve (Harada 2011) and reports the\n"
+    "posterior's standard deviations (Laplace approximation). A parameter the data bound on\n"
+    "one side only is a two-sigma limit on a '# bound NAME lower|upper VALUE' line; one\n"
+    "bound on neither side is '# bound NAME none' and named on '# unconstrained', with the\n"
+    "error of a value anywhere in the search box (exit 1 for either with --strict).";
+} // namespace
+
 int main(int argc, char** argv)
 {
-    gran::cli::Tool tool("gran-collapse", "[OPTION]... [LONGTABLE]",
-        "Find the exponents of the collapse <X>(L, eps1) = L^-rho H(L Delta^nu), Delta = (ec - eps1)/ec,\n"
-        "of the curves in LONGTABLE (gran-mean outputs tagged with eps1, joined with cat;\n"
-        "- or nothing for standard input). The raw means are fitted (the form holds for them);\n"
-        "--normalize mesh divides each curve by its own mesh-scale value (the row with W = 0,\n"
-        "else the smallest L) first. The quality S is Houdayer-Hartmann's on ln x = ln(L Delta^nu),\n"
-        "ln y = ln(<X> L^rho), made continuous: each point against the other curves' cubic\n"
-        "interpolants, whose weights go smoothly to 0 at the ends of each curve (no notches);\n"
-        "minimum-overlap safeguard; S is minimised over a grid, then locally (NLopt Subplex).\n"
-        "Verdict: chi2 = N S / 2 over dof = N / 2 - parameters; '# verdict rejected' when\n"
-        "chi2/dof > 1 + 3 sqrt(2/dof) (no bootstrap then). Errors: with --bootstrap N --samples\n"
-        "FILE, the standard deviation of N full refits of resampled samples times B; otherwise\n"
-        "the covariance 4 B^2 H^-1, H the Hessian of N S at the minimum (or the profile of N S\n"
-        "where it is not positive definite, and always with --fit-ec); B = sqrt(max(1, chi2/dof))\n"
-        "is the Birge factor ('# birge' line when above 1). --method bayes instead maximises\n"
-        "the likelihood of a Gaussian-process master curve (Harada 2011) and reports the\n"
-        "posterior's standard deviations (Laplace approximation). A parameter the data bound on\n"
-        "one side only is a two-sigma limit on a '# bound NAME lower|upper VALUE' line; one\n"
-        "bound on neither side is '# bound NAME none' and named on '# unconstrained', with the\n"
-        "error of a value anywhere in the search box (exit 1 for either with --strict).");
+    gran::cli::Tool tool("gran-collapse", "[OPTION]... [LONGTABLE]", about);
     std::string input = "-", output, y, exclude, normalize = "none", collapsed, samples, local_fit = "cubic", method = "hh", profile;
     std::optional<double> ec;
     bool fit_ec = false, strict = false;
@@ -128,56 +132,14 @@ int main(int argc, char** argv)
         meta.emplace_back("verdict", std::string(fit.dof > 0 ? fit.rejected ? "rejected" : "accepted" : "none") + " quality_per_dof " +
                                          gran::cli::format_number(fit.quality_per_dof) + " level " +
                                          gran::cli::format_number(fit.reject_level));
-        if (bootstrap > 0 && fit.rejected) {
-            meta.emplace_back("errors", std::string(fit.hessian ? "curvature" : "profile") + " (no bootstrap: rejected)");
-        } else if (bootstrap > 0) {
-            const sc::SampleTable st = sc::read_samples(gran::io::read_table(samples), y);
-            sc::check_samples_match(st, raw);
-            auto boot = sc::bootstrap_collapse(st, how, options, settings, fit.p, bootstrap, seed);
-            // The spread over samples, times the Birge factor of the data's fit.
-            fit.err = {boot.err.rho * fit.birge, boot.err.nu * fit.birge, boot.err.ec * fit.birge};
-            sc::widen_unconstrained(fit, settings);
-            meta.emplace_back("errors", "bootstrap " + std::to_string(boot.replicates) + " seed " + std::to_string(seed));
-        } else {
-            meta.emplace_back("errors", method == "bayes" ? "posterior" : fit.hessian ? "curvature" : "profile");
+        std::optional<sc::SampleTable> st;
+        if (bootstrap > 0 && !fit.rejected) {
+            st = sc::read_samples(gran::io::read_table(samples), y);
+            sc::check_samples_match(*st, raw);
         }
-        if (method != "bayes" && fit.birge > 1 && !fit.rejected)
-            meta.emplace_back("birge", gran::cli::format_number(fit.birge));
-        if (method != "bayes" && (bootstrap == 0 || fit.rejected)) {
-            if (!fit.hessian) {
-                // The profile's one- and two-sigma intervals, lopsided where the valley is
-                // (the err column is their Gaussian equivalent: docs/scaling.md).
-                for (int k = 0; k < 2; ++k) {
-                    std::string text;
-                    auto add = [&](const char* name, double lo, double hi) {
-                        text += std::string(text.empty() ? "" : " ") + name + " " + gran::cli::format_number(lo) +
-                                " " + gran::cli::format_number(hi);
-                    };
-                    add("rho", fit.interval_lo[k].rho, fit.interval_hi[k].rho);
-                    add("nu", fit.interval_lo[k].nu, fit.interval_hi[k].nu);
-                    if (fit_ec) add("ec", fit.interval_lo[k].ec, fit.interval_hi[k].ec);
-                    meta.emplace_back(k == 0 ? "interval-1sigma" : "interval-2sigma", text);
-                }
-            }
-        }
-        // A minimum on the edge of the search box is no minimum: say so in the output.
-        if (!fit.at_bound.empty()) meta.emplace_back("at-bound", fit.at_bound);
-        // A parameter the data bound on one side only is a limit, never a value with an error.
-        std::string bounded;
-        if (method != "bayes") {
-            const char* names[3] = {"rho", "nu", "ec"};
-            for (int d = 0; d < (fit_ec ? 3 : 2); ++d) {
-                const sc::Bound& b = fit.bound[d];
-                if (b.side == sc::Bound::determined) continue;
-                std::string text = std::string(names[d]) + " ";
-                if (b.side == sc::Bound::none) text += "none";
-                else text += std::string(b.side == sc::Bound::lower ? "lower " : "upper ") + gran::cli::format_number(b.value);
-                meta.emplace_back("bound", text);
-                if (b.side != sc::Bound::none) bounded += std::string(bounded.empty() ? "" : " ") + names[d];
-            }
-        }
-        // An exponent the data do not bound is reported as such, never as a small error.
-        if (!fit.unconstrained.empty()) meta.emplace_back("unconstrained", fit.unconstrained);
+        sc::collapse_errors(fit, meta, st ? &*st : nullptr, how, options, settings, bootstrap, seed, method == "bayes");
+        const bool intervals = method != "bayes" && (bootstrap == 0 || fit.rejected) && !fit.hessian;
+        const std::string bounded = sc::append_determination(meta, fit, fit_ec, intervals, method != "bayes");
         if (strict && (!fit.unconstrained.empty() || !bounded.empty()))
             throw gran::Failure("not determined by the data: " + fit.unconstrained + (fit.unconstrained.empty() || bounded.empty() ? "" : " ") +
                                 bounded + " (the collapse quality does not rise by two sigma before the edge of the search box)");

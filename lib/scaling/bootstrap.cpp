@@ -147,4 +147,22 @@ BootstrapResult bootstrap_collapse(const SampleTable& s, const Preparation& how,
     return out;
 }
 
+void collapse_errors(FitResult& fit, std::vector<std::pair<std::string, std::string>>& meta,
+                     const SampleTable* samples, const Preparation& how, const CollapseOptions& options,
+                     const FitSettings& settings, int replicates, std::uint64_t seed, bool bayes)
+{
+    const std::string own = bayes ? "posterior" : fit.hessian ? "curvature" : "profile";
+    if (replicates > 0 && fit.rejected) {
+        meta.emplace_back("errors", own + " (no bootstrap: rejected)");
+    } else if (replicates > 0 && samples) {
+        const BootstrapResult boot = bootstrap_collapse(*samples, how, options, settings, fit.p, replicates, seed);
+        fit.err = {boot.err.rho * fit.birge, boot.err.nu * fit.birge, boot.err.ec * fit.birge};
+        widen_unconstrained(fit, settings);
+        meta.emplace_back("errors", "bootstrap " + std::to_string(boot.replicates) + " seed " + std::to_string(seed));
+    } else {
+        meta.emplace_back("errors", own);
+    }
+    if (!bayes && fit.birge > 1 && !fit.rejected) meta.emplace_back("birge", cli::format_number(fit.birge));
+}
+
 } // namespace gran::scaling

@@ -54,4 +54,13 @@ BootstrapResult bootstrap_collapse(const SampleTable& s, const Preparation& how,
                                    const FitSettings& settings, const CollapseParams& best, int n,
                                    std::uint64_t seed);
 
+/// gran-collapse's errors and their report line: with `samples` (replicates > 0), the
+/// bootstrap's spread over samples times the fit's Birge factor, except for a rejected
+/// collapse (its spread would be that of minima of a quality that does not describe the
+/// data); otherwise the fit's own (posterior with `bayes`, curvature or profile). Appends
+/// "errors" to meta, then "birge" when an accepted HH fit has a Birge factor above 1.
+void collapse_errors(FitResult& fit, std::vector<std::pair<std::string, std::string>>& meta,
+                     const SampleTable* samples, const Preparation& how, const CollapseOptions& options,
+                     const FitSettings& settings, int replicates, std::uint64_t seed, bool bayes);
+
 } // namespace gran::scaling

@@ -881,6 +881,41 @@ std::vector<CollapsedPoint> collapsed_points(const CurveSet& fitted, const std::
 
 namespace gran::scaling {
 
+std::string append_determination(std::vector<std::pair<std::string, std::string>>& meta, const FitResult& fit,
+                                 bool fit_ec, bool intervals, bool bounds)
+{
+    const char* names[3] = {"rho", "nu", "ec"};
+    const int np = fit_ec ? 3 : 2;
+    if (intervals)
+        // Lopsided where the valley is (the err column is their Gaussian equivalent).
+        for (int k = 0; k < 2; ++k) {
+            std::string text;
+            const double lo[3] = {fit.interval_lo[k].rho, fit.interval_lo[k].nu, fit.interval_lo[k].ec};
+            const double hi[3] = {fit.interval_hi[k].rho, fit.interval_hi[k].nu, fit.interval_hi[k].ec};
+            for (int d = 0; d < np; ++d)
+                text += std::string(text.empty() ? "" : " ") + names[d] + " " + cli::format_number(lo[d]) + " " +
+                        cli::format_number(hi[d]);
+            meta.emplace_back(k == 0 ? "interval-1sigma" : "interval-2sigma", text);
+        }
+    // A minimum on the edge of the search box is no minimum: say so in the output.
+    if (!fit.at_bound.empty()) meta.emplace_back("at-bound", fit.at_bound);
+    // A parameter the data bound on one side only is a limit, never a value with an error.
+    std::string bounded;
+    if (bounds)
+        for (int d = 0; d < np; ++d) {
+            const Bound& b = fit.bound[d];
+            if (b.side == Bound::determined) continue;
+            std::string text = std::string(names[d]) + " ";
+            if (b.side == Bound::none) text += "none";
+            else text += std::string(b.side == Bound::lower ? "lower " : "upper ") + cli::format_number(b.value);
+            meta.emplace_back("bound", text);
+            if (b.side != Bound::none) bounded += std::string(bounded.empty() ? "" : " ") + names[d];
+        }
+    // An exponent the data do not bound is reported as such, never as a small error.
+    if (!fit.unconstrained.empty()) meta.emplace_back("unconstrained", fit.unconstrained);
+    return bounded;
+}
+
 void write_collapse_report(std::ostream& out, const FitResult& fit, bool fit_ec,
                            const std::vector<std::pair<std::string, std::string>>& meta)
 {

@@ -229,6 +229,15 @@ namespace gran::scaling {
 void write_collapse_report(std::ostream& out, const FitResult& fit, bool fit_ec,
                            const std::vector<std::pair<std::string, std::string>>& meta);
 
+/// The report's lines on what the data determine (docs/scaling.md), appended to meta in
+/// this order: with `intervals`, the profile's one- and two-sigma intervals
+/// ("interval-1sigma" / "interval-2sigma": NAME lo hi per fitted parameter); a minimum on
+/// the search box's edge ("at-bound"); with `bounds`, a "bound NAME lower|upper VALUE" line
+/// for each parameter the data bound on one side only and "bound NAME none" for one bound
+/// on neither; "unconstrained". Returns the names bound on one side only (space-separated).
+std::string append_determination(std::vector<std::pair<std::string, std::string>>& meta, const FitResult& fit,
+                                 bool fit_ec, bool intervals, bool bounds);
+
 /// "eps1 delta x y yerr used" table of collapsed_points.
 void write_collapsed(std::ostream& out, const std::vector<CollapsedPoint>& points);
 
