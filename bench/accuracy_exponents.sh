@@ -23,25 +23,41 @@ for s in "${settings[@]}"; do
         mv "$f.tmp" "$f"
     fi
 done
-keys="eps_cv eps_peak rho_v nu_v rho_s nu_s eps_cs"
+# The measurements first (the maxima, the slope exponents at eps_cv), then the collapses'
+# optima: a rejected collapse's optimum or a bound is printed with its kind, and gets no
+# shift (the difference of two optima of qualities that do not describe the data, or of two
+# limits, is not an error in units of an error).
+keys="eps_cv eps_peak rho_v_critical fluct_rho_v_critical rho_v nu_v rho_s nu_s eps_cs"
 {
     echo "# Exponent accuracy: the study's analysis on 16 samples of 2 500 grains (I = 5e-5, mu = 1),"
     echo "# one row per setting; value(err) of each summary key, and its shift from the reference"
-    echo "# ($ref) in units of the reference's error. Produced by: make bench-accuracy-exponents"
+    echo "# ($ref) in units of the reference's error (n/a: a rejected fit's optimum, a bound or no"
+    echo "# value in either setting; the kind then replaces the error). Produced by: make bench-accuracy-exponents"
     echo "# setting cpu_s wall_s $(for k in $keys; do printf '%s %s_err %s_shift ' "$k" "$k" "$k"; done)max_shift"
     for s in "${settings[@]}"; do
         read -r wall user sys < "out/acc-$s/cpu.txt"
         awk -v s="$s" -v wall="$wall" -v cpu="$(awk -v u="$user" -v y="$sys" 'BEGIN { print u + y }')" -v keys="$keys" '
             FNR == 1 { f++ }
             /^#/ || NF < 3 { next }
-            f == 1 { rv[$1] = $2; re[$1] = $3 }
-            f == 2 { v[$1] = $2; e[$1] = $3 }
+            function measured(val, err, kind) {
+                return val ~ /^[-+0-9.eE]+$/ && err ~ /^[-+0-9.eE]+$/ && err + 0 > 0 &&
+                       kind !~ /^(rejected|lower-bound|upper-bound|none)$/
+            }
+            f == 1 { rv[$1] = $2; re[$1] = $3; rk[$1] = $4 }
+            f == 2 { v[$1] = $2; e[$1] = $3; kd[$1] = $4 }
             END {
                 n = split(keys, k, " "); line = s " " cpu " " wall; mx = 0
                 for (i = 1; i <= n; i++) {
-                    sh = re[k[i]] > 0 ? (v[k[i]] - rv[k[i]]) / re[k[i]] : 0
-                    if ((sh < 0 ? -sh : sh) > mx) mx = (sh < 0 ? -sh : sh)
-                    line = line sprintf(" %.5g %.3g %+.2f", v[k[i]], e[k[i]], sh)
+                    q = k[i]
+                    val = (q in v) ? v[q] : "none"
+                    if (measured(rv[q], re[q], rk[q]) && measured(v[q], e[q], kd[q])) {
+                        sh = (v[q] - rv[q]) / re[q]
+                        if ((sh < 0 ? -sh : sh) > mx) mx = (sh < 0 ? -sh : sh)
+                        line = line sprintf(" %.5g %.3g %+.2f", val, e[q], sh)
+                    } else {
+                        line = line sprintf(" %s %s n/a", (val ~ /^[-+0-9.eE]+$/ ? sprintf("%.5g", val) : val),
+                                            ((q in kd) && kd[q] != "" ? kd[q] : "none"))
+                    }
                 }
                 print line sprintf(" %.2f", mx)
             }' "out/acc-$ref/figures/summary.txt" "out/acc-$s/figures/summary.txt"

@@ -633,25 +633,21 @@ template <class Integ> void System::step_with(Integ& integ, const StepObserver& 
 {
     const std::size_t n = size();
     TimeStep<Integ> ts{integ, step_constants(m_p.dt, 1.0, 1.0), grains_read_after};
+    cell::predict<Integ>(cx, m_obs.sxx, step + 1, ts.k);
+    cell::predict<Integ>(cy, m_obs.syy, step + 1, ts.k);
+    ts.k.ilx = 1.0 / cx.L;
+    ts.k.ily = 1.0 / cy.L;
     if (m_ahead) {
-        // The last step's grain pass predicted the grains (and checked the list) for this one;
-        // the cell's prediction is repeated from the same state, which nothing may have changed.
-        cell::predict<Integ>(cx, m_obs.sxx, step + 1, ts.k);
-        cell::predict<Integ>(cy, m_obs.syy, step + 1, ts.k);
+        // The last step's grain pass predicted the grains (and checked the list) for this one,
+        // for the cell just predicted again from the same state, which nothing may have changed.
         auto same = [](const CellAxis& a, const CellAxis& b) {
             return a.L == b.L && a.L1 == b.L1 && a.L2 == b.L2 && a.L3 == b.L3;
         };
         if (!same(cx, m_ahead_x) || !same(cy, m_ahead_y))
             throw std::logic_error("the cell changed between a step and the next one, which that step had predicted");
         m_ahead = false;
-        ts.k.ilx = 1.0 / cx.L;
-        ts.k.ily = 1.0 / cy.L;
-    } else {
-        cell::predict<Integ>(cx, m_obs.sxx, step + 1, ts.k);
-        cell::predict<Integ>(cy, m_obs.syy, step + 1, ts.k);
-        ts.k.ilx = 1.0 / cx.L;
-        ts.k.ily = 1.0 / cy.L;
-        if (check_rebuild(predict_grains(integ, ts.k), cx.L, cy.L)) kinetic_blocks();
+    } else if (check_rebuild(predict_grains(integ, ts.k), cx.L, cy.L)) {
+        kinetic_blocks();
     }
     compute_forces(&ts);
     const double ke = m_obs.ke;

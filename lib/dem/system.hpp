@@ -89,7 +89,8 @@ using StepObserver = std::function<bool(const System&)>;
 class System {
 public:
     /// The cell and the clock: the protocol's to drive (nothing is derived from them between
-    /// steps; a minimiser that moves an edge calls refresh_forces()).
+    /// steps, except while ahead: the next step then checks that the cell is unchanged; a
+    /// minimiser that moves an edge calls refresh_forces()).
     double xlo = 0, ylo = 0;     ///< fixed lower corner of the cell
     CellAxis cx, cy;
     Box reference;               ///< strain origin
@@ -122,8 +123,8 @@ public:
     /// step. When it answers false, the system is left *ahead*: the grains already hold the
     /// next step's prediction, and until the next advance() only the cell, step, time,
     /// observables() and the thread record may be read (every accessor of the grains, the
-    /// pairs or the state throws std::logic_error). A signal that arrives meanwhile is
-    /// answered by one more step that is observed.
+    /// pairs or the state throws std::logic_error; gran-biaxial answers a signal that
+    /// arrives meanwhile with one more step, which it observes, before its checkpoint).
     void advance(const StepObserver& grains_read_after);
     /// The grains hold the next step's prediction (see advance()).
     bool ahead() const { return m_ahead; }
