@@ -29,6 +29,8 @@ endif
 #   goal TARGET...             what the final job makes (figures; single-sample studies: the
 #                              windows and the figures that need no ensemble)
 #   after JOB JOB...           the dependencies: windows after pass1, final after both
+#   cost succ N SECONDS        the same for a group of P_SUCCESSIVE windows of P_SMALL_W
+#                              from one resume (a window line whose target ends in -k1.tri)
 #   cost pass1|window N SECONDS  the longest CPU time of one such job of N grains, from the
 #                              C++ cost model (gran-prepare --plan, gran-biaxial --plan at the
 #                              slowest one-thread rate of bench/results/md.txt; a window re-runs
@@ -37,7 +39,9 @@ endif
 # final job's make, which makes everything its goal needs.
 SLURM_GOAL ?= $(if $(filter 1,$(P_NSAMP)),pipe-windows fig1 fig2 fig3 fig4 fig-null,figures)
 SLURM_PASS1 = $(P_CURVES) $(if $(P_BIG_N),$(P_RUN)/big/curve.txt)
-SLURM_WINDOWS = $(foreach t,$(P_PASS2),$(P_O)/win/$t.tri)
+# The successive windows (P_SUCCESSIVE > 1) as window jobs too: the first of each group of K,
+# whose rule makes all K from one resume.
+SLURM_WINDOWS = $(foreach t,$(P_PASS2),$(P_O)/win/$t.tri) $(P_SUCC_TRI1)
 SLURM_CS_WINDOWS = $(foreach t,$(filter-out $(P_PASS2),$(P_WIN_SET)),$(P_O)/win/$t.tri)
 slurm_n = $(if $(findstring /big/,$1),$(P_BIG_N),$(P_N))
 slurm_line = printf '%s %s %s %s\n' $1 $2 $(call slurm_n,$2) $(if $(wildcard $2),0,1);
@@ -58,3 +62,4 @@ pipe-slurm-plan: | $(call P_T,prepare biaxial)
 	@printf 'after %s\n' 'windows pass1' 'final pass1 windows'
 	@$(foreach n,$(P_N) $(P_BIG_N),echo "cost pass1 $n $$(awk -v a=$$($(call slurm_prep,$n)) -v b=$$($(call slurm_plan,$n,$(P_EPS))) 'BEGIN { print a + b }')";)
 	@$(foreach n,$(P_N) $(P_BIG_N),$(foreach w,$(sort $(P_SMALL_W) $(P_BIG_W) $(P_FIG7_WINDOWS)),echo "cost window $n $w $$($(call slurm_plan,$n,$(call SLURM_WSTRAIN,$w)))";))
+	@$(if $(P_SUCC_ON),echo "cost succ $(P_N) $$($(call slurm_plan,$(P_N),$(call SLURM_WSTRAIN,$(shell awk 'BEGIN { print $(P_SUCC_K) * $(P_SMALL_W) }'))))")

@@ -138,8 +138,8 @@ fi
 
 # --- time limits: the C++ cost model's seconds (pipe-slurm-plan's cost lines), three
 # times over plus five minutes ---------------------------------------------------------
-cost() { # cost pass1 N | cost window N W: seconds of one such job
-    awk -v k="$1" -v n="$2" -v w="${3:-}" '$1 == "cost" && $2 == k && $3 == n && (k == "pass1" || $4 == w) { print $NF; f = 1 }
+cost() { # cost pass1 N | cost succ N | cost window N W: seconds of one such job
+    awk -v k="$1" -v n="$2" -v w="${3:-}" '$1 == "cost" && $2 == k && $3 == n && (k != "window" || $4 == w) { print $NF; f = 1 }
         END { if (!f) print 0 }' <<< "$plan"
 }
 grains() { awk -v t="$1" '$2 == t { print $3; exit }' <<< "$plan"; }
@@ -153,6 +153,7 @@ longest() { # longest CPUS < LIST
             n=$(grains "$t")
             case $t in
             */curve.txt) s=$(awk -v a="$s" -v b="$(cost pass1 "$n")" 'BEGIN { print a + b }') ;;
+            */succ/*-k1.tri) s=$(awk -v a="$s" -v b="$(cost succ "$n")" -v n="$n" 'BEGIN { print a + b + n * 2e-5 }') ;;
             *.tri) w=${t%.tri}; w=${w##*-w}; s=$(awk -v a="$s" -v b="$(cost window "$n" "$w")" -v n="$n" 'BEGIN { print a + b + n * 2e-5 }') ;;
             esac
         done

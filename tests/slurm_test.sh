@@ -71,7 +71,7 @@ s=$(date +%s)
     { tail -20 "$tmp/plain.log" >&2; bad "plain make figures failed"; exit 1; }
 ok "plain make -j2 figures SCALE=tiny: $(elapsed "$s") s"
 # The job list (mk/slurm.mk: pipe-slurm-plan, lines "KIND TARGET N todo"): 2 pass-1
-# curves, 26 windows and 6 windows at eps_cs, with todo 1 for a fresh folder (listing
+# curves, 26 windows, 8 successive-window groups and 6 windows at eps_cs, with todo 1 for a fresh folder (listing
 # writes nothing) and 0 once the plain run has made them all.
 plan_todo() { # plan_todo DIR: "pass1 windows cswindows todo-count"
     "${mk[@]}" -s pipe-slurm-plan PIPE_OUT="$1/out" PIPE_FIG="$1/fig" |
@@ -79,9 +79,9 @@ plan_todo() { # plan_todo DIR: "pass1 windows cswindows todo-count"
             END { print n["pass1"] + 0, n["window"] + 0, n["cswindow"] + 0, t + 0 }'
 }
 fresh=$(plan_todo "$tmp/fresh") done_=$(plan_todo "$tmp/plain")
-[ "$fresh" = "2 26 6 34" ] && [ "$done_" = "2 26 6 0" ] && [ ! -e "$tmp/fresh" ] &&
-    ok "the job list: 2 pass-1 curves, 26 + 6 windows, all todo in a fresh folder, none after the plain run" ||
-    bad "the job list (pass1 windows cswindows todo): fresh '$fresh' (expected '2 26 6 34'), after the plain run '$done_' (expected '2 26 6 0')"
+[ "$fresh" = "2 34 6 42" ] && [ "$done_" = "2 34 6 0" ] && [ ! -e "$tmp/fresh" ] &&
+    ok "the job list: 2 pass-1 curves, 34 + 6 windows, all todo in a fresh folder, none after the plain run" ||
+    bad "the job list (pass1 windows cswindows todo): fresh '$fresh' (expected '2 34 6 42'), after the plain run '$done_' (expected '2 34 6 0')"
 
 # Every table, triangle table and figure of a route against the plain run's, byte for
 # byte (checkpoints, logs and the Slurm lists are not results).
@@ -118,8 +118,8 @@ vars=(-- BIN="$bin" PIPE_OUT="$tmp/array/out" PIPE_FIG="$tmp/array/fig")
 s=$(date +%s)
 "${study[@]}" "${vars[@]}" > "$tmp/submit1.log" 2>&1 || { cat "$tmp/submit1.log" >&2; bad "slurm-study.sh failed"; exit 1; }
 j1=$(sed -n 's/^slurm-study: pass 1: job array \([0-9]*\) .*/\1/p' "$tmp/submit1.log")
-grep -q ": 2 pass-1 tasks, 2 window tasks (26 windows)" "$tmp/submit1.log" && [ -n "$j1" ] &&
-    ok "slurm-study.sh tiny: 2 pass-1 tasks, 2 window tasks (26 windows) and the final job submitted" || bad "first submission: $(cat "$tmp/submit1.log")"
+grep -q ": 2 pass-1 tasks, 2 window tasks (34 windows)" "$tmp/submit1.log" && [ -n "$j1" ] &&
+    ok "slurm-study.sh tiny: 2 pass-1 tasks, 2 window tasks (34 windows) and the final job submitted" || bad "first submission: $(cat "$tmp/submit1.log")"
 run2=$tmp/array/out/run/s02
 # Catch sample s02's gran-biaxial (array task 1), freeze it once it has written a kept
 # checkpoint, and cancel the task: Slurm sends SIGCONT and SIGTERM to its processes.
@@ -162,7 +162,7 @@ c1=$(stat -c %Y "$tmp/array/out/run/s01/curve.txt" 2> /dev/null || echo none)
 
 "${study[@]}" --wait "${vars[@]}" > "$tmp/submit2.log" 2>&1 || { cat "$tmp/submit2.log" >&2; bad "the second submission did not complete"; }
 j1b=$(sed -n 's/^slurm-study: pass 1: job array \([0-9]*\) .*/\1/p' "$tmp/submit2.log")
-if grep -q ": 1 pass-1 tasks, 2 window tasks (26 windows)" "$tmp/submit2.log" && grep -q "final job .*: COMPLETED" "$tmp/submit2.log" &&
+if grep -q ": 1 pass-1 tasks, 2 window tasks (34 windows)" "$tmp/submit2.log" && grep -q "final job .*: COMPLETED" "$tmp/submit2.log" &&
     [ "$(cat "$tmp/array/out/slurm/"*/pass1.list | tail -1)" = "$tmp/array/out/run/s02/curve.txt" ]; then
     ok "the second submission sent only s02's pass 1 again, the windows and the final job: completed in $(elapsed "$s") s in all"
 else bad "second submission: $(grep slurm-study "$tmp/submit2.log" | paste -sd'|')"; fi
