@@ -21,10 +21,12 @@ if [ ! -f "$sample" ]; then
     echo "bench-lammps: preparing $n grains" >&2
     "$bin/gran-prepare" -n "$n" --seed 1 -q --tol-stress 1e-2 --tol-ke 1e-6 --tol-force 1e-2 -o "$sample"
 fi
-# The widest of lib/dem/layout.hpp's bodies that the release build (-march=native) takes.
+# The widest of lib/dem/layout.hpp's bodies that the build takes: the release build's
+# -march=native, or MARCH when BIN_DIR was built otherwise (make OPTFLAGS="-O3
+# -march=haswell -ffp-contract=off": the AVX2 path on an AVX-512 machine).
 isa_path() {
     local m
-    m=$(${CXX:-g++} -march=native -dM -E -x c++ /dev/null 2>/dev/null)
+    m=$(${CXX:-g++} "${MARCH:--march=native}" -dM -E -x c++ /dev/null 2>/dev/null)
     if grep -q '__AVX512F__' <<<"$m"; then echo AVX-512
     elif grep -q '__AVX__' <<<"$m"; then echo AVX
     else echo scalar; fi
@@ -106,7 +108,7 @@ version=$(sed -n 's/^Large-scale.*Simulator - //p' <<<"$help")
     echo "#   $(grep '^Compiler:' <<<"$help"), $(grep '^MPI v' <<<"$help" | cut -d, -f1), no OPENMP/INTEL/KOKKOS package;"
     echo "#   pair gran/hooke/history (gamma_n $gamma_n), neighbor 0.1 bin, fix nve/sphere disc + enforce2d;"
     echo "#   two processes: mpirun -np 2 --bind-to none --mca mpi_yield_when_idle 1"
-    echo "# gran: $("$bin/gran-biaxial" --version | head -1), built with the Makefile's release flags"
+    echo "# gran: $("$bin/gran-biaxial" --version | head -1), built with the Makefile's release flags${MARCH:+ but $MARCH}"
     echo "# machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores; the build's widest path: $(isa_path)"
     echo "# code threads steps seconds particle_steps_per_s"
 } > "$tmp"
