@@ -85,8 +85,9 @@ gran_wall() { # threads until
     a=$(now)
     "$bin/gran-biaxial" "$sample" --until "$2" --curve /dev/null --strain-per-step $sps --threads "$1" 2>"$glog"
     b=$(now)
-    # what the thread governor chose (the line gran-biaxial prints at the end with T > 1)
-    grep -h 'steps on' "$glog" | sed 's/^gran-biaxial: /# governor, run of --threads '"$1"': /' >> "$gov"
+    # what the thread governor chose (the line gran-biaxial prints at the end with T > 1),
+    # for the timed runs (not the zero-step start-up runs)
+    [ "$2" = 0 ] || grep -h 'steps on' "$glog" | sed 's/^gran-biaxial: /# governor, run of --threads '"$1"': /' >> "$gov"
     echo "$b - $a" | bc -l
 }
 lammps_loop() { # procs
@@ -126,7 +127,7 @@ for t in 1 2; do
     awk -v t="$t" -v g="${rate[gran$t]}" -v l="${rate[lammps$t]}" \
         'BEGIN { printf "# ratio gran/lammps, %s thread%s: %.2f\n", t, (t > 1 ? "s" : ""), g / l }' | tee -a "$tmp" >&2
 done
-grep -v ' 0 steps on\| 1 steps on' "$gov" >> "$tmp" || true
+cat "$gov" >> "$tmp"
 echo "# load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$tmp"
 mv "$tmp" "$out"
 trap - EXIT

@@ -233,7 +233,6 @@ void System::refresh_forces()
 
 // ------------------------------------------------------------------ forces
 
-
 /// What a time step adds to the force evaluation (see System::compute_forces).
 template <class Integ> struct TimeStep {
     Integ& integ;
